@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.25)
+project(Trestle VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Finite-element structural dynamics with vehicle-bridge interaction")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+
+option(TRESTLE_BUILD_TESTS "Build the test suite" ON)
+option(TRESTLE_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+
+include(TrestleDependencies)
+
+# Warnings for our own targets only (third-party headers come in as SYSTEM includes).
+add_library(trestle_warnings INTERFACE)
+target_compile_options(trestle_warnings INTERFACE -Wall -Wextra -Wpedantic
+                       $<$<BOOL:${TRESTLE_WARNINGS_AS_ERRORS}>:-Werror>)
+
+# Layering: core <- elements, solvers <- io <- plugins <- apps. Headers are included by
+# their path from the source root ("core/model.hpp").
+add_subdirectory(core)
+add_subdirectory(elements)
+add_subdirectory(solvers)
+add_subdirectory(io)
+add_subdirectory(apps)
+
+if(TRESTLE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,121 @@
+// The trestle command-line program: check, static, modal and schema.
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "core/dof_map.hpp"
+#include "core/registries.hpp"
+#include "elements/register_elements.hpp"
+#include "io/deck.hpp"
+#include "io/result_files.hpp"
+#include "io/schema_doc.hpp"
+#include "reports.hpp"
+
+namespace {
+
+using namespace trestle;
+
+Registries builtin_registries() {
+  Registries r;
+  register_core_items(r);
+  register_elements(r);
+  return r;
+}
+
+void print_written(const std::vector<std::string>& files) {
+  for (const auto& f : files) std::cout << "  wrote " << f << "\n";
+}
+
+int run_check(const std::string& deck_path, const Registries& reg) {
+  const Deck deck = read_deck(deck_path, reg);
+  const DofMap map(*deck.model);
+  std::cout << deck_path << ": ok\n";
+  app::print_model_summary(std::cout, deck, map);
+  return 0;
+}
+
+int run_static(const std::string& deck_path, const std::string& out_dir, const Registries& reg) {
+  const Deck deck = read_deck(deck_path, reg);
+  const DofMap map(*deck.model);
+  app::print_model_summary(std::cout, deck, map);
+  const StaticResult r = solve_static(*deck.model, map);
+  app::print_static_report(std::cout, deck, map, r);
+  if (!out_dir.empty()) print_written(write_static_results(out_dir, *deck.model, map, r));
+  return 0;
+}
+
+int run_modal(const std::string& deck_path, int n_modes, const std::string& out_dir, const Registries& reg) {
+  const Deck deck = read_deck(deck_path, reg);
+  const DofMap map(*deck.model);
+  app::print_model_summary(std::cout, deck, map);
+  ModalOptions o;
+  o.n_modes = n_modes > 0 ? n_modes : deck.modal.n_modes;
+  o.method = deck.modal.method == "dense" ? EigenMethod::dense
+             : deck.modal.method == "sparse" ? EigenMethod::sparse
+                                             : EigenMethod::automatic;
+  const ModalResult r = solve_modal(*deck.model, map, o);
+  app::print_modal_report(std::cout, deck, r);
+  if (!out_dir.empty()) print_written(write_modal_results(out_dir, *deck.model, map, r));
+  return 0;
+}
+
+int run_schema(const std::string& out_file, const Registries& reg) {
+  const std::string text = deck_reference_markdown(reg);
+  if (out_file.empty()) {
+    std::cout << text;
+    return 0;
+  }
+  std::ofstream out(out_file);
+  out << text;
+  if (!out) throw std::runtime_error("cannot write '" + out_file + "'");
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App cli{"Trestle: finite-element structural dynamics with vehicle-bridge interaction"};
+  cli.require_subcommand(1);
+  std::string deck, out_dir, schema_out;
+  int n_modes = 0;
+
+  auto* check = cli.add_subcommand("check", "Read and validate a deck, print a model summary");
+  check->add_option("DECK", deck, "Input deck (XML)")->required();
+
+  auto* stat = cli.add_subcommand("static", "Linear static analysis under the deck's nodal loads");
+  stat->add_option("DECK", deck, "Input deck (XML)")->required();
+  stat->add_option("--out", out_dir, "Directory for CSV results (displacements, reactions)");
+
+  auto* modal = cli.add_subcommand("modal", "Natural frequencies, mass-normalised mode shapes, effective masses");
+  modal->add_option("DECK", deck, "Input deck (XML)")->required();
+  modal->add_option("--modes", n_modes, "Number of lowest modes (default: the deck's <modal n_modes>, else 6)")
+      ->check(CLI::Range(1, 10000));
+  modal->add_option("--out", out_dir, "Directory for CSV results (frequencies, mode shapes)");
+
+  auto* schema = cli.add_subcommand("schema", "Print the deck reference generated from the parameter schemas (Markdown)");
+  schema->add_option("--out", schema_out, "Write to this file instead of standard output");
+
+  CLI11_PARSE(cli, argc, argv);
+  try {
+    const Registries reg = builtin_registries();
+    if (*check) return run_check(deck, reg);
+    if (*stat) return run_static(deck, out_dir, reg);
+    if (*modal) return run_modal(deck, n_modes, out_dir, reg);
+    if (*schema) return run_schema(schema_out, reg);
+  } catch (const InputError& e) {
+    std::cerr << "trestle: input error: " << e.what() << "\n";
+    return 2;
+  } catch (const ModelError& e) {
+    std::cerr << "trestle: model error: " << e.what() << "\n";
+    return 3;
+  } catch (const SolverError& e) {
+    std::cerr << "trestle: solver error: " << e.what() << "\n";
+    return 4;
+  } catch (const std::exception& e) {
+    std::cerr << "trestle: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 1;
+}

@@ -1,0 +1,17 @@
+#pragma once
+// Human-readable tables printed by the trestle commands.
+
+#include <iosfwd>
+
+#include "core/dof_map.hpp"
+#include "io/deck.hpp"
+#include "solvers/modal_solver.hpp"
+#include "solvers/static_solver.hpp"
+
+namespace trestle::app {
+
+void print_model_summary(std::ostream& out, const Deck& deck, const DofMap& map);
+void print_static_report(std::ostream& out, const Deck& deck, const DofMap& map, const StaticResult& r);
+void print_modal_report(std::ostream& out, const Deck& deck, const ModalResult& r);
+
+}  // namespace trestle::app

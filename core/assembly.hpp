@@ -1,0 +1,27 @@
+#pragma once
+// Sparse assembly of the global matrices from element contributions (triplets summed into
+// compressed-column storage). Both triangles are stored, so products need no special views.
+
+#include <Eigen/Sparse>
+
+#include "core/dof_map.hpp"
+#include "core/model.hpp"
+
+namespace trestle {
+
+using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+
+enum class MatrixKind { stiffness, mass, damping };
+
+// The free-free block of K, M or C.
+SparseMatrix assemble(const Model& model, const DofMap& map, MatrixKind kind);
+// The fixed-rows, free-columns block of K: reactions are K_cf u_f minus loads on fixed DOFs.
+SparseMatrix assemble_fixed_free(const Model& model, const DofMap& map, MatrixKind kind);
+// Nodal loads on free DOFs.
+Eigen::VectorXd assemble_loads(const Model& model, const DofMap& map);
+// Nodal loads on fixed DOFs (they go straight into the supports).
+Eigen::VectorXd assemble_fixed_loads(const Model& model, const DofMap& map);
+// True when any element contributes damping.
+bool model_has_damping(const Model& model);
+
+}  // namespace trestle

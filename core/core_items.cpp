@@ -1,0 +1,119 @@
+// The model items every deck uses: nodes, materials, sections, fixed DOFs and nodal loads.
+#include <cmath>
+
+#include "core/registries.hpp"
+
+namespace trestle {
+
+namespace {
+
+Schema node_schema() {
+  Schema s("node", "A node. Coordinates in the global axes: x along the bridge, y across, z up.");
+  s.add(ParamSpec::text("id", "Unique name of the node."));
+  s.add(ParamSpec::real("x", "m", "x coordinate.").defaults_to("0"));
+  s.add(ParamSpec::real("y", "m", "y coordinate (0 in a 2D model).").defaults_to("0"));
+  s.add(ParamSpec::real("z", "m", "z coordinate.").defaults_to("0"));
+  return s;
+}
+
+void build_node(const ItemInput& in, Model& model) {
+  const auto& p = in.params;
+  model.add_node({p.text("id"), {p.real("x"), p.real("y"), p.real("z")}, in.where});
+}
+
+Schema material_schema() {
+  Schema s("material", "A linear-elastic isotropic material. Give nu or G (not both).");
+  s.add(ParamSpec::text("id", "Unique name of the material."));
+  s.add(ParamSpec::real("E", "Pa", "Young's modulus.").positive());
+  s.add(ParamSpec::real("nu", "1", "Poisson's ratio; G = E / (2 (1 + nu)).").optional().at_least(-0.999).below(0.5));
+  s.add(ParamSpec::real("G", "Pa", "Shear modulus.").optional().positive());
+  s.add(ParamSpec::real("density", "kg/m^3", "Mass density.").non_negative());
+  return s;
+}
+
+void build_material(const ItemInput& in, Model& model) {
+  const auto& p = in.params;
+  Material m;
+  m.id = p.text("id");
+  m.E = p.real("E");
+  m.density = p.real("density");
+  m.where = in.where;
+  if (p.has("nu") && p.has("G"))
+    throw InputError(p.where("G"), "material '" + m.id + "': give nu or G, not both");
+  if (p.has("nu"))
+    m.G = m.E / (2.0 * (1.0 + p.real("nu")));
+  else if (p.has("G"))
+    m.G = p.real("G");
+  else
+    throw InputError(in.where, "material '" + m.id + "': missing attribute 'nu' or 'G' (one is needed)");
+  model.add_material(std::move(m));
+}
+
+Schema section_schema() {
+  Schema s("section", "Properties of a beam cross-section, in the member's local axes.");
+  s.add(ParamSpec::text("id", "Unique name of the section."));
+  s.add(ParamSpec::real("A", "m^2", "Area.").positive());
+  s.add(ParamSpec::real("Iy", "m^4", "Second moment about local y: bending in the local x-z plane (vertical for a horizontal member).").positive());
+  s.add(ParamSpec::real("Iz", "m^4", "Second moment about local z: bending in the local x-y plane (3D only).").defaults_to("0").non_negative());
+  s.add(ParamSpec::real("J", "m^4", "Torsion constant (3D only).").defaults_to("0").non_negative());
+  s.add(ParamSpec::real("Asy", "m^2", "Shear area along local y; 0 ignores shear deformation.").defaults_to("0").non_negative());
+  s.add(ParamSpec::real("Asz", "m^2", "Shear area along local z; 0 ignores shear deformation.").defaults_to("0").non_negative());
+  return s;
+}
+
+void build_section(const ItemInput& in, Model& model) {
+  const auto& p = in.params;
+  model.add_section({p.text("id"), p.real("A"), p.real("Iy"), p.real("Iz"), p.real("J"),
+                     p.real("Asy"), p.real("Asz"), in.where});
+}
+
+Schema fix_schema() {
+  Schema s("fix", "Fixes DOFs of a node (removes them from the equations).");
+  s.add(ParamSpec::reference("node", ParamType::node_ref, "The node."));
+  s.add(ParamSpec::dof_list("dofs", "The DOFs to fix, e.g. \"ux uy uz\"."));
+  return s;
+}
+
+void build_fix(const ItemInput& in, Model& model) {
+  const auto& p = in.params;
+  const std::size_t node = model.node_index(p.text("node"), p.where("node"));
+  for (Dof d : p.dofs("dofs")) model.fix(node, d, p.where("dofs"));
+}
+
+const std::array<std::pair<const char*, Dof>, 6> load_components{{
+    {"fx", Dof::ux}, {"fy", Dof::uy}, {"fz", Dof::uz}, {"mx", Dof::rx}, {"my", Dof::ry}, {"mz", Dof::rz}}};
+
+Schema nodal_load_schema() {
+  Schema s("nodal_load", "A static force and moment at a node, in global axes. Give at least one component.");
+  s.add(ParamSpec::reference("node", ParamType::node_ref, "The loaded node."));
+  for (const auto& [name, dof] : load_components)
+    s.add(ParamSpec::real(name, is_rotation(dof) ? "N*m" : "N",
+                          std::string(is_rotation(dof) ? "Moment about " : "Force along ") +
+                              "global " + std::string(dof_name(dof)).substr(1) + ".")
+              .optional());
+  return s;
+}
+
+void build_nodal_load(const ItemInput& in, Model& model) {
+  const auto& p = in.params;
+  const std::size_t node = model.node_index(p.text("node"), p.where("node"));
+  bool any = false;
+  for (const auto& [name, dof] : load_components) {
+    if (!p.has(name)) continue;
+    model.add_load({node, dof, p.real(name), p.where(name)});
+    any = true;
+  }
+  if (!any) throw InputError(in.where, "nodal_load: give at least one of fx, fy, fz, mx, my, mz");
+}
+
+}  // namespace
+
+void register_core_items(Registries& r) {
+  r.model_items.add("node", {node_schema(), build_node});
+  r.model_items.add("material", {material_schema(), build_material});
+  r.model_items.add("section", {section_schema(), build_section});
+  r.model_items.add("fix", {fix_schema(), build_fix});
+  r.model_items.add("nodal_load", {nodal_load_schema(), build_nodal_load});
+}
+
+}  // namespace trestle

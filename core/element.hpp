@@ -1,0 +1,61 @@
+#pragma once
+// The element interface. An element computes its own physics (stiffness, mass, damping in
+// global axes, over the DOF list it declares) and nothing else: it never sees a time step or
+// an integrator, which combine these matrices themselves.
+
+#include <Eigen/Dense>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/dof.hpp"
+#include "core/errors.hpp"
+#include "core/vec3.hpp"
+
+namespace trestle {
+
+// One DOF of one node, by the node's index in the model.
+struct DofRef {
+  std::size_t node;
+  Dof dof;
+  bool operator==(const DofRef&) const = default;
+};
+
+class Element {
+ public:
+  explicit Element(std::string id) : id_(std::move(id)) {}
+  virtual ~Element() = default;
+  Element(const Element&) = delete;
+  Element& operator=(const Element&) = delete;
+
+  const std::string& id() const { return id_; }
+  const SourceLocation& where() const { return where_; }
+  void set_where(SourceLocation w) { where_ = std::move(w); }
+
+  // The registered type name, e.g. "frame3d".
+  virtual std::string_view type() const = 0;
+  // The DOFs the local matrices refer to, in their row order. Fixed for the element's life.
+  virtual const std::vector<DofRef>& dofs() const = 0;
+  // Matrices in global axes, square of size dofs().size().
+  virtual Eigen::MatrixXd stiffness() const = 0;
+  virtual Eigen::MatrixXd mass() const { return zero(); }
+  virtual Eigen::MatrixXd damping() const { return zero(); }
+  virtual bool has_mass() const { return false; }
+  virtual bool has_damping() const { return false; }
+
+  // Forces the element exerts on its nodes' DOFs, in global axes, for element displacements
+  // `u` ordered like dofs(). The default is the linear-elastic K u.
+  virtual Eigen::VectorXd nodal_forces(const Eigen::VectorXd& u) const { return stiffness() * u; }
+
+ protected:
+  Eigen::MatrixXd zero() const {
+    const auto n = static_cast<Eigen::Index>(dofs().size());
+    return Eigen::MatrixXd::Zero(n, n);
+  }
+
+ private:
+  std::string id_;
+  SourceLocation where_;
+};
+
+}  // namespace trestle

@@ -1,0 +1,95 @@
+#pragma once
+// The finite-element model: nodes, materials, sections, elements, fixed DOFs and nodal loads.
+// The model owns its elements. It knows nothing of decks, solvers or output.
+
+#include <map>
+#include <memory>
+#include <set>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/dof.hpp"
+#include "core/element.hpp"
+#include "core/errors.hpp"
+#include "core/parameter.hpp"
+
+namespace trestle {
+
+struct Node {
+  std::string id;
+  Vec3 x{};  // coordinates, m
+  SourceLocation where;
+};
+
+struct Material {
+  std::string id;
+  double E = 0;        // Young's modulus, Pa
+  double G = 0;        // shear modulus, Pa
+  double density = 0;  // kg/m^3
+  SourceLocation where;
+};
+
+struct Section {
+  std::string id;
+  double A = 0;    // area, m^2
+  double Iy = 0;   // second moment about local y (bending in the local x-z plane), m^4
+  double Iz = 0;   // second moment about local z (bending in the local x-y plane), m^4
+  double J = 0;    // torsion constant, m^4
+  double Asy = 0;  // shear area along local y, m^2 (0: no shear deformation)
+  double Asz = 0;  // shear area along local z, m^2 (0: no shear deformation)
+  SourceLocation where;
+};
+
+struct NodalLoad {
+  std::size_t node;
+  Dof dof;
+  double value;  // N or N*m
+  SourceLocation where;
+};
+
+class Model {
+ public:
+  // dimension 3: six DOFs a node; dimension 2: the x-z plane, DOFs ux, uz, ry.
+  explicit Model(int dimension = 3);
+
+  int dimension() const { return dimension_; }
+  std::span<const Dof> node_dofs() const;
+  bool has_dof(Dof d) const;
+
+  std::size_t add_node(Node n);
+  void add_material(Material m);
+  void add_section(Section s);
+  void add_element(std::unique_ptr<Element> e);
+  void fix(std::size_t node, Dof dof, const SourceLocation& where = {});
+  void add_load(NodalLoad load);
+
+  const std::vector<Node>& nodes() const { return nodes_; }
+  const std::vector<std::unique_ptr<Element>>& elements() const { return elements_; }
+  const std::set<std::pair<std::size_t, Dof>>& fixed() const { return fixed_; }
+  const std::vector<NodalLoad>& loads() const { return loads_; }
+  std::size_t n_nodes() const { return nodes_.size(); }
+
+  // Lookups that throw InputError at `where` when the id is unknown. A node reference may
+  // also be "@x,y,z": the node at those coordinates (within 1e-6 m).
+  std::size_t node_index(std::string_view ref, const SourceLocation& where = {}) const;
+  const Material& material(std::string_view id, const SourceLocation& where = {}) const;
+  const Section& section(std::string_view id, const SourceLocation& where = {}) const;
+  const Element& element(std::string_view id, const SourceLocation& where = {}) const;
+  // The node at coordinates x within tol, or npos.
+  std::size_t node_at(const Vec3& x, double tol = 1e-6) const;
+  static constexpr std::size_t npos = static_cast<std::size_t>(-1);
+
+ private:
+  int dimension_;
+  std::vector<Node> nodes_;
+  std::map<std::string, std::size_t, std::less<>> node_ids_;
+  std::map<std::string, Material, std::less<>> materials_;
+  std::map<std::string, Section, std::less<>> sections_;
+  std::vector<std::unique_ptr<Element>> elements_;
+  std::map<std::string, std::size_t, std::less<>> element_ids_;
+  std::set<std::pair<std::size_t, Dof>> fixed_;
+  std::vector<NodalLoad> loads_;
+};
+
+}  // namespace trestle

@@ -1,0 +1,56 @@
+#include "elements/beam2d.hpp"
+
+#include <cmath>
+
+#include "elements/beam_matrices.hpp"
+
+namespace trestle {
+
+Beam2d::Beam2d(std::string id, std::size_t n1, std::size_t n2, const Vec3& x1, const Vec3& x2,
+               BeamProperties props)
+    : Element(std::move(id)), props_(props) {
+  for (std::size_t n : {n1, n2})
+    for (Dof d : all_dofs_2d) dofs_.push_back({n, d});
+  const double dx = x2[0] - x1[0], dz = x2[2] - x1[2];
+  length_ = std::hypot(dx, dz);
+  if (std::abs(x2[1] - x1[1]) > 1e-12 * std::max(1.0, length_))
+    throw ModelError("beam2d '" + this->id() + "': its nodes must lie in one x-z plane (same y)");
+  if (!(length_ > 0)) throw ModelError("beam2d '" + this->id() + "': its two nodes coincide");
+  cos_ = dx / length_;
+  sin_ = dz / length_;
+}
+
+Eigen::MatrixXd Beam2d::to_global(const Eigen::MatrixXd& local) const {
+  // Local (u, w, theta) from global (ux, uz, ry): u = c ux + s uz, w = -s ux + c uz, and the
+  // rotation axis (y) is shared.
+  Eigen::Matrix3d r;
+  r << cos_, sin_, 0, -sin_, cos_, 0, 0, 0, 1;
+  Eigen::MatrixXd T = Eigen::MatrixXd::Zero(6, 6);
+  T.block<3, 3>(0, 0) = r;
+  T.block<3, 3>(3, 3) = r;
+  return T.transpose() * local * T;
+}
+
+Eigen::MatrixXd Beam2d::stiffness() const {
+  const auto& p = props_;
+  const double L = length_;
+  Eigen::MatrixXd k = Eigen::MatrixXd::Zero(6, 6);
+  beam::scatter(k, beam::bar_stiffness(p.E * p.A / L), {0, 3});
+  const double phi = beam::shear_parameter(p.E, p.Iy, p.G, p.Asz, L);
+  beam::scatter(k, beam::flip_rotation_sign(beam::bending_stiffness(p.E * p.Iy, L, phi)), {1, 2, 4, 5});
+  return to_global(k);
+}
+
+Eigen::MatrixXd Beam2d::mass() const {
+  const double m = props_.mass_per_length * length_;
+  Eigen::MatrixXd mm = Eigen::MatrixXd::Zero(6, 6);
+  if (props_.mass_form == MassForm::lumped) {
+    for (int i : {0, 1, 3, 4}) mm(i, i) = m / 2;
+    return to_global(mm);
+  }
+  beam::scatter(mm, beam::bar_consistent_mass(m), {0, 3});
+  beam::scatter(mm, beam::flip_rotation_sign(beam::bending_consistent_mass(m, length_)), {1, 2, 4, 5});
+  return to_global(mm);
+}
+
+}  // namespace trestle

@@ -1,0 +1,69 @@
+#include "elements/frame3d.hpp"
+
+#include <cmath>
+
+#include "elements/beam_matrices.hpp"
+
+namespace trestle {
+
+Frame3d::Frame3d(std::string id, std::size_t n1, std::size_t n2, const Vec3& x1, const Vec3& x2,
+                 const Vec3& vecxz, BeamProperties props)
+    : Element(std::move(id)), props_(props) {
+  for (std::size_t n : {n1, n2})
+    for (Dof d : all_dofs_3d) dofs_.push_back({n, d});
+  const Eigen::Vector3d a(x1[0], x1[1], x1[2]), b(x2[0], x2[1], x2[2]), v(vecxz[0], vecxz[1], vecxz[2]);
+  length_ = (b - a).norm();
+  if (!(length_ > 0)) throw ModelError("frame3d '" + this->id() + "': its two nodes coincide");
+  const Eigen::Vector3d ex = (b - a) / length_;
+  Eigen::Vector3d ey = v.cross(ex);
+  if (ey.norm() < 1e-8 * std::max(1.0, v.norm()))
+    throw ModelError("frame3d '" + this->id() + "': vecxz is parallel to the member; give a vecxz that is not");
+  ey.normalize();
+  const Eigen::Vector3d ez = ex.cross(ey);
+  rotation_.row(0) = ex;
+  rotation_.row(1) = ey;
+  rotation_.row(2) = ez;
+}
+
+Eigen::MatrixXd Frame3d::local_stiffness() const {
+  const auto& p = props_;
+  const double L = length_;
+  Eigen::MatrixXd k = Eigen::MatrixXd::Zero(12, 12);
+  beam::scatter(k, beam::bar_stiffness(p.E * p.A / L), {0, 6});
+  beam::scatter(k, beam::bar_stiffness(p.G * p.J / L), {3, 9});
+  // Bending in local x-y (v, theta_z) uses Iz and Asy; in local x-z (w, theta_y) Iy and Asz.
+  const double phi_y = beam::shear_parameter(p.E, p.Iz, p.G, p.Asy, L);
+  const double phi_z = beam::shear_parameter(p.E, p.Iy, p.G, p.Asz, L);
+  beam::scatter(k, beam::bending_stiffness(p.E * p.Iz, L, phi_y), {1, 5, 7, 11});
+  beam::scatter(k, beam::flip_rotation_sign(beam::bending_stiffness(p.E * p.Iy, L, phi_z)), {2, 4, 8, 10});
+  return k;
+}
+
+Eigen::MatrixXd Frame3d::local_mass() const {
+  const auto& p = props_;
+  const double L = length_;
+  const double m = p.mass_per_length * L;
+  const double mr = p.rotary_mass_per_length * L;
+  Eigen::MatrixXd mm = Eigen::MatrixXd::Zero(12, 12);
+  if (p.mass_form == MassForm::lumped) {
+    for (int i : {0, 1, 2, 6, 7, 8}) mm(i, i) = m / 2;
+    mm(3, 3) = mm(9, 9) = mr / 2;
+    return mm;
+  }
+  beam::scatter(mm, beam::bar_consistent_mass(m), {0, 6});
+  beam::scatter(mm, beam::bar_consistent_mass(mr), {3, 9});
+  beam::scatter(mm, beam::bending_consistent_mass(m, L), {1, 5, 7, 11});
+  beam::scatter(mm, beam::flip_rotation_sign(beam::bending_consistent_mass(m, L)), {2, 4, 8, 10});
+  return mm;
+}
+
+Eigen::MatrixXd Frame3d::to_global(const Eigen::MatrixXd& local) const {
+  Eigen::MatrixXd T = Eigen::MatrixXd::Zero(12, 12);
+  for (int b = 0; b < 4; ++b) T.block<3, 3>(3 * b, 3 * b) = rotation_;
+  return T.transpose() * local * T;
+}
+
+Eigen::MatrixXd Frame3d::stiffness() const { return to_global(local_stiffness()); }
+Eigen::MatrixXd Frame3d::mass() const { return to_global(local_mass()); }
+
+}  // namespace trestle

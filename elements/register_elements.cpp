@@ -1,0 +1,247 @@
+#include "elements/register_elements.hpp"
+
+#include "elements/beam2d.hpp"
+#include "elements/frame3d.hpp"
+#include "elements/grillage.hpp"
+#include "elements/point_mass.hpp"
+#include "elements/spring_dashpot.hpp"
+
+namespace trestle {
+
+namespace {
+
+const std::vector<std::string> dof_names{"ux", "uy", "uz", "rx", "ry", "rz"};
+
+ParamSpec mass_form_param() {
+  return ParamSpec::choice("mass", {"consistent", "lumped"}, "Mass matrix form.").defaults_to("consistent");
+}
+MassForm mass_form(const ParamValues& p) { return p.text("mass") == "lumped" ? MassForm::lumped : MassForm::consistent; }
+
+Schema beam_schema(const char* name, const char* doc) {
+  Schema s(name, doc);
+  s.add(ParamSpec::text("id", "Unique name of the element."));
+  s.add(ParamSpec::reference("n1", ParamType::node_ref, "First node."));
+  s.add(ParamSpec::reference("n2", ParamType::node_ref, "Second node."));
+  s.add(ParamSpec::reference("material", ParamType::material_ref, "Material."));
+  s.add(ParamSpec::reference("section", ParamType::section_ref, "Section."));
+  s.add(mass_form_param());
+  return s;
+}
+
+// Node indices, coordinates and properties shared by both beams.
+struct BeamInput {
+  std::size_t n1, n2;
+  BeamProperties props;
+};
+BeamInput beam_input(const ItemInput& in, const Model& model) {
+  const auto& p = in.params;
+  return {model.node_index(p.text("n1"), p.where("n1")), model.node_index(p.text("n2"), p.where("n2")),
+          BeamProperties::from(model.material(p.text("material"), p.where("material")),
+                               model.section(p.text("section"), p.where("section")), mass_form(p))};
+}
+
+template <class Fn>
+auto located(const ItemInput& in, Fn&& make) {
+  try {
+    auto e = make();
+    e->set_where(in.where);
+    return e;
+  } catch (const ModelError& err) {
+    throw InputError(in.where, err.what());
+  }
+}
+
+std::unique_ptr<Element> create_beam2d(const ItemInput& in, const Model& model) {
+  const auto b = beam_input(in, model);
+  return located(in, [&] {
+    return std::make_unique<Beam2d>(in.params.text("id"), b.n1, b.n2, model.nodes()[b.n1].x,
+                                    model.nodes()[b.n2].x, b.props);
+  });
+}
+
+std::unique_ptr<Element> create_frame3d(const ItemInput& in, const Model& model) {
+  if (model.dimension() != 3) throw InputError(in.where, "frame3d needs a 3D model (dimension=\"3\")");
+  const auto b = beam_input(in, model);
+  const auto& sec = model.section(in.params.text("section"));
+  if (sec.Iz <= 0 || sec.J <= 0)
+    throw InputError(in.params.where("section"), "frame3d '" + in.params.text("id") + "': section '" + sec.id +
+                                                     "' needs Iz > 0 and J > 0 in a 3D frame");
+  return located(in, [&] {
+    return std::make_unique<Frame3d>(in.params.text("id"), b.n1, b.n2, model.nodes()[b.n1].x,
+                                     model.nodes()[b.n2].x, in.params.vector3("vecxz"), b.props);
+  });
+}
+
+Schema spring_schema() {
+  Schema s("spring", "A linear spring-dashpot on one global DOF, between two nodes or from a node to the ground (the role of ANSYS COMBIN14).");
+  s.add(ParamSpec::text("id", "Unique name of the element."));
+  s.add(ParamSpec::reference("n1", ParamType::node_ref, "First node."));
+  s.add(ParamSpec::reference("n2", ParamType::node_ref, "Second node; omit for a spring to the ground.").optional());
+  s.add(ParamSpec::choice("dof", dof_names, "The global DOF the spring acts on."));
+  s.add(ParamSpec::real("k", "N/m", "Stiffness (N*m/rad on a rotation).").defaults_to("0").non_negative());
+  s.add(ParamSpec::real("c", "N*s/m", "Dashpot coefficient (N*m*s/rad on a rotation).").defaults_to("0").non_negative());
+  return s;
+}
+
+std::unique_ptr<Element> create_spring(const ItemInput& in, const Model& model) {
+  const auto& p = in.params;
+  const std::size_t n1 = model.node_index(p.text("n1"), p.where("n1"));
+  std::optional<std::size_t> n2;
+  if (p.has("n2")) n2 = model.node_index(p.text("n2"), p.where("n2"));
+  if (p.real("k") == 0 && p.real("c") == 0) throw InputError(in.where, "spring '" + p.text("id") + "': give k or c");
+  return located(in, [&] {
+    return std::make_unique<SpringDashpot>(p.text("id"), n1, n2, *parse_dof(p.text("dof")), p.real("k"), p.real("c"));
+  });
+}
+
+Schema point_mass_schema() {
+  Schema s("point_mass", "A lumped mass at a node with optional rotary inertias about the global axes (the role of ANSYS MASS21).");
+  s.add(ParamSpec::text("id", "Unique name of the element."));
+  s.add(ParamSpec::reference("node", ParamType::node_ref, "The node."));
+  s.add(ParamSpec::real("mass", "kg", "Translational mass.").non_negative());
+  s.add(ParamSpec::real("Ixx", "kg*m^2", "Rotary inertia about global x (3D only).").defaults_to("0").non_negative());
+  s.add(ParamSpec::real("Iyy", "kg*m^2", "Rotary inertia about global y.").defaults_to("0").non_negative());
+  s.add(ParamSpec::real("Izz", "kg*m^2", "Rotary inertia about global z (3D only).").defaults_to("0").non_negative());
+  return s;
+}
+
+std::unique_ptr<Element> create_point_mass(const ItemInput& in, const Model& model) {
+  const auto& p = in.params;
+  if (model.dimension() == 2)
+    for (const char* name : {"Ixx", "Izz"})
+      if (p.real(name) != 0)
+        throw InputError(p.where(name), std::string(name) + " has no DOF to act on in a 2D model");
+  return located(in, [&] {
+    return std::make_unique<PointMass>(p.text("id"), model.node_index(p.text("node"), p.where("node")),
+                                       model.dimension(), p.real("mass"),
+                                       Vec3{p.real("Ixx"), p.real("Iyy"), p.real("Izz")});
+  });
+}
+
+// Stiffness and damping attributes per DOF: kx ... krz, cx ... crz.
+const std::array<std::string, 6> k_names{"kx", "ky", "kz", "krx", "kry", "krz"};
+const std::array<std::string, 6> c_names{"cx", "cy", "cz", "crx", "cry", "crz"};
+void add_spring_params(Schema& s, const std::string& whose) {
+  for (std::size_t i = 0; i < 6; ++i) {
+    const bool rot = i >= 3;
+    s.add(ParamSpec::real(k_names[i], rot ? "N*m/rad" : "N/m", "Stiffness on " + dof_names[i] + whose + ".")
+              .defaults_to("0").non_negative());
+  }
+  for (std::size_t i = 0; i < 6; ++i) {
+    const bool rot = i >= 3;
+    s.add(ParamSpec::real(c_names[i], rot ? "N*m*s/rad" : "N*s/m", "Dashpot on " + dof_names[i] + whose + ".")
+              .defaults_to("0").non_negative());
+  }
+}
+
+Schema elastic_support_schema() {
+  Schema s("elastic_support", "Springs and dashpots from a node to the ground, per DOF (an elastic bearing).");
+  s.add(ParamSpec::reference("node", ParamType::node_ref, "The supported node."));
+  add_spring_params(s, "");
+  return s;
+}
+
+void build_elastic_support(const ItemInput& in, Model& model) {
+  const auto& p = in.params;
+  const std::size_t node = model.node_index(p.text("node"), p.where("node"));
+  bool any = false;
+  for (std::size_t i = 0; i < 6; ++i) {
+    const double k = p.real(k_names[i]), c = p.real(c_names[i]);
+    if (k == 0 && c == 0) continue;
+    const Dof d = static_cast<Dof>(i);
+    if (!model.has_dof(d))
+      throw InputError(p.where(p.given(k_names[i]) ? k_names[i] : c_names[i]),
+                       "elastic_support on DOF " + dof_names[i] + ", which a 2D model does not have");
+    auto e = std::make_unique<SpringDashpot>(model.nodes()[node].id + ".support." + dof_names[i], node,
+                                             std::nullopt, d, k, c);
+    e->set_where(in.where);
+    model.add_element(std::move(e));
+    any = true;
+  }
+  if (!any) throw InputError(in.where, "elastic_support: give at least one stiffness or dashpot");
+}
+
+std::shared_ptr<Schema> grillage_support_schema() {
+  auto s = std::make_shared<Schema>("support", "A line support across the grillage at one x position; elastic values are totals for the whole line, shared between its nodes by width.");
+  s->add(ParamSpec::real("x", "m", "Position along the bridge (absolute x)."));
+  s->add(ParamSpec::choice("type", {"pin", "roller", "fixed", "elastic"},
+                           "pin fixes ux uy uz; roller fixes uy uz; fixed fixes all; elastic fixes none."));
+  s->add(ParamSpec::dof_list("fix", "Further DOFs to fix at every node of the line.").optional());
+  add_spring_params(*s, " (whole support line)");
+  return s;
+}
+
+Schema grillage_schema() {
+  Schema s("grillage", "Generates a rectangular grillage deck of frame3d members (Hambly's grillage analogy for a plate, or explicit member sections).");
+  s.add(ParamSpec::text("id", "Name; prefixes the generated node and member ids."));
+  s.add(ParamSpec::vector3("origin", "m", "Start of the deck on its centre line.").defaults_to("0 0 0"));
+  s.add(ParamSpec::real("length", "m", "Length along x.").positive());
+  s.add(ParamSpec::real("width", "m", "Width along y (lines from -width/2 to +width/2 about the origin).").positive());
+  s.add(ParamSpec::integer("n_lines", "Number of longitudinal lines.").at_least(2));
+  s.add(ParamSpec::integer("n_div", "Uniform divisions along the length.").at_least(1));
+  s.add(ParamSpec::real_list("stations", "m", "Extra x positions that must be node stations.").optional());
+  s.add(ParamSpec::reference("material", ParamType::material_ref, "Material of the members."));
+  s.add(ParamSpec::real("thickness", "m", "Plate thickness (plate mode).").optional().positive());
+  s.add(ParamSpec::reference("longitudinal_section", ParamType::section_ref, "Section of the longitudinal members (explicit mode).").optional());
+  s.add(ParamSpec::reference("edge_section", ParamType::section_ref, "Section of the two edge members (explicit mode; default longitudinal_section).").optional());
+  s.add(ParamSpec::reference("transverse_section", ParamType::section_ref, "Section of the transverse members (explicit mode).").optional());
+  s.add(ParamSpec::boolean("transverse_mass", "Explicit mode: give transverse members their own mass.").defaults_to("false"));
+  s.add(mass_form_param());
+  s.children.push_back({"support", grillage_support_schema(), 0, -1});
+  return s;
+}
+
+void build_grillage(const ItemInput& in, Model& model) {
+  const auto& p = in.params;
+  GrillageSpec g;
+  g.id = p.text("id");
+  g.origin = p.vector3("origin");
+  g.length = p.real("length");
+  g.width = p.real("width");
+  g.n_lines = static_cast<int>(p.integer("n_lines"));
+  g.n_div = static_cast<int>(p.integer("n_div"));
+  if (g.n_div > 1000000 || g.n_lines > 10000)
+    throw InputError(in.where, "grillage '" + g.id + "': n_lines or n_div is beyond any sensible mesh");
+  if (p.has("stations")) g.extra_stations = p.reals("stations");
+  g.material = &model.material(p.text("material"), p.where("material"));
+  if (p.has("thickness")) g.thickness = p.real("thickness");
+  auto section = [&](const char* name) -> const Section* {
+    return p.has(name) ? &model.section(p.text(name), p.where(name)) : nullptr;
+  };
+  g.longitudinal = section("longitudinal_section");
+  g.edge = section("edge_section");
+  g.transverse = section("transverse_section");
+  g.transverse_mass = p.boolean("transverse_mass");
+  g.mass_form = mass_form(p);
+  g.where = in.where;
+  for (const ItemInput* s : in.children_named("support")) {
+    const auto& q = s->params;
+    GrillageSupport sup;
+    sup.x = q.real("x");
+    sup.fixed = support_type_dofs(q.text("type"));
+    if (q.has("fix"))
+      for (Dof d : q.dofs("fix")) sup.fixed.push_back(d);
+    for (std::size_t i = 0; i < 6; ++i) {
+      sup.k[i] = q.real(k_names[i]);
+      sup.c[i] = q.real(c_names[i]);
+    }
+    sup.where = s->where;
+    g.supports.push_back(std::move(sup));
+  }
+  generate_grillage(g, model);
+}
+
+}  // namespace
+
+void register_elements(Registries& r) {
+  r.elements.add("beam2d", {beam_schema("beam2d", "2D beam in the x-z plane (ux, uz, ry): bar plus Euler-Bernoulli bending with the section's Iy; Timoshenko when Asz > 0."), create_beam2d});
+  Schema frame = beam_schema("frame3d", "3D 12-DOF frame member with torsion; Euler-Bernoulli bending, Timoshenko where the section gives shear areas.");
+  frame.add(ParamSpec::vector3("vecxz", "1", "A vector in the local x-z plane (OpenSees convention): local y = vecxz x local x.").defaults_to("0 0 1"));
+  r.elements.add("frame3d", {frame, create_frame3d});
+  r.elements.add("spring", {spring_schema(), create_spring});
+  r.elements.add("point_mass", {point_mass_schema(), create_point_mass});
+  r.model_items.add("elastic_support", {elastic_support_schema(), build_elastic_support});
+  r.model_items.add("grillage", {grillage_schema(), build_grillage});
+}
+
+}  // namespace trestle

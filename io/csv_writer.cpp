@@ -1,0 +1,50 @@
+#include "io/csv_writer.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <iomanip>
+#include <limits>
+#include <stdexcept>
+
+namespace trestle {
+
+CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& header) : path_(path) {
+  const auto dir = std::filesystem::path(path).parent_path();
+  std::error_code ec;
+  if (!dir.empty()) std::filesystem::create_directories(dir, ec);
+  out_.open(path);
+  if (!out_) throw std::runtime_error("cannot write '" + path + "': " + std::strerror(errno));
+  out_ << std::setprecision(std::numeric_limits<double>::max_digits10);
+  for (const auto& h : header) cell(h);
+  end_row();
+}
+
+CsvWriter& CsvWriter::cell(const std::string& text) {
+  if (row_started_) out_ << ',';
+  const bool quote = text.find_first_of(",\"\n") != std::string::npos;
+  if (quote) {
+    out_ << '"';
+    for (char c : text) out_ << (c == '"' ? "\"\"" : std::string(1, c));
+    out_ << '"';
+  } else {
+    out_ << text;
+  }
+  row_started_ = true;
+  return *this;
+}
+
+CsvWriter& CsvWriter::cell(double value) {
+  if (row_started_) out_ << ',';
+  out_ << value;
+  row_started_ = true;
+  return *this;
+}
+
+void CsvWriter::end_row() {
+  out_ << '\n';
+  row_started_ = false;
+  if (!out_) throw std::runtime_error("error writing '" + path_ + "'");
+}
+
+}  // namespace trestle

@@ -1,0 +1,311 @@
+// Reads XML decks. Two phases: the XML is turned into validated ItemInput trees (every
+// attribute checked against the schema of its tag, includes expanded), then the model is
+// built from them through the registries. Errors of either phase carry file:line:column.
+#include <pugixml.hpp>
+
+#include <filesystem>
+#include <functional>
+#include <set>
+
+#include "io/deck.hpp"
+#include "io/source_text.hpp"
+
+namespace trestle {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+Schema model_schema();
+Schema analysis_schema();
+Schema references_schema();
+
+Schema root_schema() {
+  Schema s("trestle", "The root element of a deck.");
+  s.add(ParamSpec::integer("version", "Deck format version; this build reads 1.").at_least(1));
+  s.add(ParamSpec::text("title", "A title printed with the results.").optional());
+  s.children.push_back({"model", std::make_shared<Schema>(model_schema()), 1, 1});
+  s.children.push_back({"analysis", std::make_shared<Schema>(analysis_schema()), 0, 1});
+  s.children.push_back({"references", std::make_shared<Schema>(references_schema()), 0, 1});
+  return s;
+}
+
+Schema model_schema() {
+  Schema s("model", "The structure: nodes, materials, sections, elements, supports, loads, generators.");
+  s.add(ParamSpec::integer("dimension", "3: six DOFs a node; 2: the x-z plane with ux, uz, ry.").defaults_to("3").at_least(2).at_most(3));
+  s.registry_children = true;
+  return s;
+}
+
+Schema include_schema() {
+  Schema s("include", "Inserts the children of another file's <fragment version=\"1\"> root here. The path is relative to the including file.");
+  s.add(ParamSpec::text("file", "Path of the file to include."));
+  return s;
+}
+
+std::shared_ptr<Schema> modal_schema() {
+  auto s = std::make_shared<Schema>("modal", "Settings of the modal analysis (trestle modal).");
+  s->add(ParamSpec::integer("n_modes", "Number of lowest modes to compute.").defaults_to("6").at_least(1).at_most(10000));
+  s->add(ParamSpec::choice("method", {"automatic", "sparse", "dense"},
+                           "sparse: Spectra shift-invert Lanczos; dense: full eigen-solve (small models); automatic: dense up to 300 DOFs.")
+             .defaults_to("automatic"));
+  return s;
+}
+
+Schema analysis_schema() {
+  Schema s("analysis", "Analysis settings.");
+  s.children.push_back({"modal", modal_schema(), 0, 1});
+  return s;
+}
+
+std::shared_ptr<Schema> displacement_ref_schema() {
+  auto s = std::make_shared<Schema>("displacement", "A reference displacement printed beside Trestle's by trestle static.");
+  s->add(ParamSpec::text("label", "Where the value comes from."));
+  s->add(ParamSpec::reference("node", ParamType::node_ref, "The node."));
+  s->add(ParamSpec::choice("dof", {"ux", "uy", "uz", "rx", "ry", "rz"}, "The DOF."));
+  s->add(ParamSpec::real("value", "m", "The reference value (rad for rotations)."));
+  return s;
+}
+
+std::shared_ptr<Schema> frequency_ref_schema() {
+  auto s = std::make_shared<Schema>("frequency", "A reference natural frequency printed beside Trestle's by trestle modal. Give mode, or direction (and rank).");
+  s->add(ParamSpec::text("label", "Where the value comes from."));
+  s->add(ParamSpec::integer("mode", "1-based mode number.").optional().at_least(1));
+  s->add(ParamSpec::choice("direction", {"x", "y", "z"}, "Compare with the rank-th mode whose effective mass is largest in this direction.").optional());
+  s->add(ParamSpec::integer("rank", "With direction: 1 for the first such mode.").defaults_to("1").at_least(1));
+  s->add(ParamSpec::real("value", "Hz", "The reference frequency.").positive());
+  return s;
+}
+
+Schema references_schema() {
+  Schema s("references", "Independent or published values that the analyses print beside their own.");
+  s.children.push_back({"displacement", displacement_ref_schema(), 0, -1});
+  s.children.push_back({"frequency", frequency_ref_schema(), 0, -1});
+  return s;
+}
+
+// Looks up the schema of a child tag; returns nullptr when the tag is not allowed there.
+using ChildResolver = std::function<const Schema*(std::string_view tag)>;
+
+class XmlReader {
+ public:
+  explicit XmlReader(const Registries& r) : registries_(r) {}
+
+  // Parses a document and returns its root element, checking that it is `<expected_root>`
+  // with a supported version.
+  pugi::xml_node open(std::unique_ptr<SourceText> source, const char* expected_root) {
+    auto& doc = documents_.emplace_back(std::make_unique<pugi::xml_document>());
+    const SourceText& src = *sources_.emplace_back(std::move(source));
+    const auto result = doc->load_buffer(src.text().data(), src.text().size(), pugi::parse_default, pugi::encoding_utf8);
+    if (!result)
+      throw InputError(src.location(result.offset), std::string("malformed XML: ") + result.description());
+    pugi::xml_node root = doc->document_element();
+    if (!root) throw InputError(src.location(0), "the file has no root element");
+    if (std::string_view(root.name()) != expected_root)
+      throw InputError(loc(root, src), "the root element must be <" + std::string(expected_root) + ">, not <" +
+                                           root.name() + ">");
+    const pugi::xml_attribute version = root.attribute("version");
+    if (!version)
+      throw InputError(loc(root, src), "<" + std::string(expected_root) +
+                                           "> needs a version attribute; this build reads version=\"" +
+                                           std::to_string(deck_format_version) + "\"");
+    if (std::string_view(version.value()) != std::to_string(deck_format_version))
+      throw InputError(src.attribute_location(root.offset_debug(), "version"),
+                       "unsupported deck version '" + std::string(version.value()) + "'; this build reads version " +
+                           std::to_string(deck_format_version));
+    source_of_[root.internal_object()] = &src;
+    return root;
+  }
+
+  const SourceText& source_of(pugi::xml_node root) const { return *source_of_.at(root.internal_object()); }
+
+  SourceLocation loc(pugi::xml_node n, const SourceText& src) const { return src.location(n.offset_debug()); }
+
+  // Validates one element against its schema, recursing into declared children.
+  ItemInput item(pugi::xml_node n, const SourceText& src, const Schema& schema) {
+    ItemInput in;
+    in.tag = n.name();
+    in.where = loc(n, src);
+    for (pugi::xml_attribute a : n.attributes()) {
+      const std::string_view name = a.name();
+      const SourceLocation where = src.attribute_location(n.offset_debug(), name);
+      const ParamSpec* spec = schema.find(name);
+      if (!spec) throw InputError(where, "unknown attribute '" + std::string(name) + "' on <" + in.tag + ">; valid: " + attribute_names(schema));
+      if (in.params.has(name)) throw InputError(where, "attribute '" + std::string(name) + "' is given twice");
+      in.params.set(std::string(name), {parse_param(*spec, a.value(), where), where, true});
+    }
+    for (const ParamSpec& spec : schema.params) {
+      if (in.params.has(spec.name)) continue;
+      if (spec.required)
+        throw InputError(in.where, "<" + in.tag + "> is missing required attribute '" + spec.name + "' (" + spec.doc + ")");
+      if (!spec.default_text.empty())
+        in.params.set(spec.name, {parse_param(spec, spec.default_text, in.where), in.where, false});
+    }
+    if (schema.registry_children) {
+      children(n, src, [&](std::string_view tag) -> const Schema* {
+        if (const auto* e = registries_.elements.find(tag)) return &e->schema;
+        if (const auto* m = registries_.model_items.find(tag)) return &m->schema;
+        return nullptr;
+      }, [&] { return "model items " + registries_.model_items.names_text() + "; elements " +
+                      registries_.elements.names_text(); }, in.children);
+    } else {
+      children(n, src, [&](std::string_view tag) -> const Schema* {
+        for (const auto& c : schema.children)
+          if (c.tag == tag) return c.schema.get();
+        return nullptr;
+      }, [&] { return child_names(schema); }, in.children);
+      check_counts(in, schema);
+    }
+    return in;
+  }
+
+  // Validates the element children of `parent`, expanding <include>.
+  void children(pugi::xml_node parent, const SourceText& src, const ChildResolver& resolve,
+                const std::function<std::string()>& valid_names, std::vector<ItemInput>& out) {
+    for (pugi::xml_node c : parent.children()) {
+      if (c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata) {
+        if (std::string_view(c.value()).find_first_not_of(" \t\r\n") != std::string_view::npos)
+          throw InputError(loc(c, src), "unexpected text inside <" + std::string(parent.name()) + ">");
+        continue;
+      }
+      if (c.type() != pugi::node_element) continue;
+      const std::string_view tag = c.name();
+      if (tag == "include") {
+        include(c, src, resolve, valid_names, out);
+        continue;
+      }
+      const Schema* schema = resolve(tag);
+      if (!schema)
+        throw InputError(loc(c, src), "unknown element <" + std::string(tag) + "> inside <" + parent.name() +
+                                          ">; valid: " + valid_names());
+      out.push_back(item(c, src, *schema));
+    }
+  }
+
+  const Registries& registries() const { return registries_; }
+
+ private:
+  void include(pugi::xml_node c, const SourceText& src, const ChildResolver& resolve,
+               const std::function<std::string()>& valid_names, std::vector<ItemInput>& out) {
+    static const Schema schema = include_schema();
+    const ItemInput inc = item(c, src, schema);
+    const fs::path base = fs::path(src.path()).parent_path();
+    const fs::path file = base / inc.params.text("file");
+    const std::string key = fs::weakly_canonical(file).string();
+    if (active_.count(key)) throw InputError(inc.params.where("file"), "include cycle: '" + file.string() + "' includes itself");
+    if (active_.size() >= 32) throw InputError(inc.where, "includes nested more than 32 deep");
+    std::unique_ptr<SourceText> text;
+    try {
+      text = std::make_unique<SourceText>(SourceText::load(file.string()));
+    } catch (const InputError& e) {
+      throw InputError(inc.params.where("file"), "cannot include '" + file.string() + "': " + e.message());
+    }
+    pugi::xml_node root = open(std::move(text), "fragment");
+    active_.insert(key);
+    children(root, source_of(root), resolve, valid_names, out);
+    active_.erase(key);
+  }
+
+  static std::string attribute_names(const Schema& s) {
+    std::string out;
+    for (const auto& p : s.params) out += (out.empty() ? "" : ", ") + p.name;
+    return out.empty() ? "(none)" : out;
+  }
+  static std::string child_names(const Schema& s) {
+    std::string out;
+    for (const auto& c : s.children) out += (out.empty() ? "" : ", ") + c.tag;
+    return out.empty() ? "(no child elements)" : out;
+  }
+  static void check_counts(const ItemInput& in, const Schema& s) {
+    for (const auto& c : s.children) {
+      const auto n = static_cast<int>(in.children_named(c.tag).size());
+      if (n < c.min_count)
+        throw InputError(in.where, "<" + in.tag + "> needs at least " + std::to_string(c.min_count) + " <" + c.tag + ">");
+      if (c.max_count >= 0 && n > c.max_count)
+        throw InputError(in.children_named(c.tag)[static_cast<std::size_t>(c.max_count)]->where,
+                         "<" + in.tag + "> allows at most " + std::to_string(c.max_count) + " <" + c.tag + ">");
+    }
+  }
+
+  const Registries& registries_;
+  std::vector<std::unique_ptr<pugi::xml_document>> documents_;
+  std::vector<std::unique_ptr<SourceText>> sources_;
+  std::map<const void*, const SourceText*> source_of_;
+  std::set<std::string> active_;
+};
+
+void build_model(const std::vector<ItemInput>& items, const Registries& r, Model& model) {
+  for (const ItemInput& in : items) {
+    if (const ElementType* type = r.elements.find(in.tag)) {
+      auto e = type->create(in, model);
+      e->set_where(in.where);
+      model.add_element(std::move(e));
+    } else {
+      r.model_items.get(in.tag, in.where).build(in, model);
+    }
+  }
+}
+
+void read_references(const ItemInput& refs, Deck& deck) {
+  for (const ItemInput& c : refs.children) {
+    const auto& p = c.params;
+    if (c.tag == "displacement") {
+      DisplacementReference d;
+      d.label = p.text("label");
+      d.node_ref = p.text("node");
+      d.node = deck.model->node_index(d.node_ref, p.where("node"));
+      d.dof = *parse_dof(p.text("dof"));
+      if (!deck.model->has_dof(d.dof)) throw InputError(p.where("dof"), "the model has no DOF " + p.text("dof"));
+      d.value = p.real("value");
+      deck.displacement_refs.push_back(d);
+    } else {
+      FrequencyReference f;
+      f.label = p.text("label");
+      f.value = p.real("value");
+      f.rank = static_cast<int>(p.integer("rank"));
+      if (p.has("mode") == p.has("direction")) throw InputError(c.where, "<frequency> needs either mode or direction");
+      if (p.has("mode")) f.mode = static_cast<int>(p.integer("mode"));
+      if (p.has("direction")) f.direction = p.text("direction")[0] - 'x';
+      deck.frequency_refs.push_back(f);
+    }
+  }
+}
+
+Deck read(std::unique_ptr<SourceText> source, const Registries& registries) {
+  XmlReader reader(registries);
+  const std::string path = source->path();
+  pugi::xml_node root = reader.open(std::move(source), "trestle");
+  static const Schema root_s = root_schema();
+  const ItemInput top = reader.item(root, reader.source_of(root), root_s);
+
+  Deck deck;
+  deck.path = path;
+  if (top.params.has("title")) deck.title = top.params.text("title");
+  const ItemInput* model_in = top.children_named("model").front();
+  deck.model = std::make_unique<Model>(static_cast<int>(model_in->params.integer("dimension")));
+  build_model(model_in->children, registries, *deck.model);
+  for (const ItemInput* a : top.children_named("analysis"))
+    for (const ItemInput* m : a->children_named("modal")) {
+      deck.modal.n_modes = static_cast<int>(m->params.integer("n_modes"));
+      deck.modal.method = m->params.text("method");
+    }
+  for (const ItemInput* r : top.children_named("references")) read_references(*r, deck);
+  return deck;
+}
+
+}  // namespace
+
+Deck read_deck(const std::string& path, const Registries& registries) {
+  return read(std::make_unique<SourceText>(SourceText::load(path)), registries);
+}
+
+Deck read_deck_text(const std::string& name, std::string text, const Registries& registries) {
+  return read(std::make_unique<SourceText>(name, std::move(text)), registries);
+}
+
+std::vector<Schema> deck_structure_schemas() {
+  return {root_schema(), model_schema(), include_schema(), analysis_schema(), *modal_schema(),
+          references_schema(), *displacement_ref_schema(), *frequency_ref_schema()};
+}
+
+}  // namespace trestle

@@ -1,0 +1,21 @@
+#pragma once
+// CSV result files of the static and modal analyses.
+
+#include <string>
+#include <vector>
+
+#include "core/dof_map.hpp"
+#include "solvers/modal_solver.hpp"
+#include "solvers/static_solver.hpp"
+
+namespace trestle {
+
+// displacements.csv (one row a node) and reactions.csv (one row a fixed DOF). Returns the paths.
+std::vector<std::string> write_static_results(const std::string& dir, const Model& model, const DofMap& map,
+                                              const StaticResult& result);
+// frequencies.csv (one row a mode, with effective masses) and mode_shapes.csv (one row a node
+// and mode). Returns the paths.
+std::vector<std::string> write_modal_results(const std::string& dir, const Model& model, const DofMap& map,
+                                             const ModalResult& result);
+
+}  // namespace trestle

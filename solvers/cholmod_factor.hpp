@@ -1,0 +1,54 @@
+#pragma once
+// A sparse Cholesky factor (CHOLMOD, supernodal, AMD/METIS ordering chosen by CHOLMOD) of a
+// symmetric positive definite matrix. Only the lower triangle of the input is read.
+// Owns its CHOLMOD workspace; not copyable; not safe to share between threads.
+
+#include <Eigen/Core>
+#include <memory>
+#include <optional>
+
+#include "core/assembly.hpp"
+#include "core/errors.hpp"
+
+namespace trestle {
+
+// The matrix is not positive definite: `column` is the first column, in the input's own
+// numbering, at which the factorization broke down or whose pivot is negligible.
+class NotPositiveDefinite : public SolverError {
+ public:
+  NotPositiveDefinite(int column, const std::string& what) : SolverError(what), column_(column) {}
+  int column() const { return column_; }
+
+ private:
+  int column_;
+};
+
+class CholmodFactor {
+ public:
+  CholmodFactor();
+  ~CholmodFactor();
+  CholmodFactor(const CholmodFactor&) = delete;
+  CholmodFactor& operator=(const CholmodFactor&) = delete;
+
+  // Analyses (once per sparsity pattern) and factors A. Throws NotPositiveDefinite when A is
+  // not positive definite, including the numerically singular case (reciprocal condition
+  // estimate below `min_rcond`).
+  void factor(const SparseMatrix& A, double min_rcond = 1e-14);
+  bool factored() const;
+  Eigen::Index size() const { return n_; }
+
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
+  // Solves for several right-hand sides at once (columns of B).
+  Eigen::MatrixXd solve(const Eigen::MatrixXd& B) const;
+  // CHOLMOD's cheap estimate of the reciprocal condition number.
+  double rcond() const;
+  // Number of nonzeros in the factor L (memory footprint ~ 8 bytes each, plus indices).
+  double factor_nonzeros() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  Eigen::Index n_ = 0;
+};
+
+}  // namespace trestle

@@ -1,0 +1,41 @@
+#include "solvers/static_solver.hpp"
+
+#include "solvers/cholmod_factor.hpp"
+
+namespace trestle {
+
+void factor_stiffness(const SparseMatrix& K, const DofMap& map, CholmodFactor& factor) {
+  if (K.rows() == 0) throw ModelError("the model has no free DOFs");
+  double max_diag = 0;
+  for (Eigen::Index j = 0; j < K.rows(); ++j) max_diag = std::max(max_diag, std::abs(K.coeff(j, j)));
+  for (Eigen::Index j = 0; j < K.rows(); ++j)
+    if (K.coeff(j, j) <= 1e-14 * max_diag)
+      throw ModelError("no stiffness at " + map.describe(map.free_dof(static_cast<std::size_t>(j))) +
+                       ": no element or support acts on it; fix it or connect it");
+  try {
+    factor.factor(K);
+  } catch (const NotPositiveDefinite& e) {
+    const std::string where =
+        e.column() >= 0 ? " near " + map.describe(map.free_dof(static_cast<std::size_t>(e.column()))) : "";
+    throw ModelError(std::string("the stiffness ") + e.what() + where +
+                     ": the model is a mechanism (an unsupported rigid-body motion); check supports and connectivity");
+  }
+}
+
+StaticResult solve_static(const Model& model, const DofMap& map) {
+  const SparseMatrix K = assemble(model, map, MatrixKind::stiffness);
+  CholmodFactor factor;
+  factor_stiffness(K, map, factor);
+  StaticResult r;
+  r.displacement = factor.solve(assemble_loads(model, map));
+  r.reaction = assemble_fixed_free(model, map, MatrixKind::stiffness) * r.displacement -
+               assemble_fixed_loads(model, map);
+  return r;
+}
+
+double dof_value(const DofMap& map, const Eigen::VectorXd& free_values, std::size_t node, Dof dof) {
+  const int eq = map.equation(node, dof);
+  return eq >= 0 ? free_values[eq] : 0.0;
+}
+
+}  // namespace trestle

@@ -19,6 +19,11 @@ include(TrestleDependencies)
 add_library(trestle_warnings INTERFACE)
 target_compile_options(trestle_warnings INTERFACE -Wall -Wextra -Wpedantic
                        $<$<BOOL:${TRESTLE_WARNINGS_AS_ERRORS}>:-Werror>)
+# g++ 12 reports false -Wrestrict positives inside std::string concatenation at -O2
+# (GCC bug 105329); the warning says nothing about our code there.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(trestle_warnings INTERFACE -Wno-restrict)
+endif()
 
 # Layering: core <- elements, solvers <- io <- plugins <- apps. Headers are included by
 # their path from the source root ("core/model.hpp").

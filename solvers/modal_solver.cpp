@@ -96,13 +96,18 @@ ModalResult solve_modal(const Model& model, const DofMap& map, const ModalOption
   const SparseMatrix M = assemble(model, map, MatrixKind::mass);
   const Eigen::Index n = K.rows();
   if (o.n_modes < 1) throw ModelError("the number of modes must be at least 1");
-  if (o.n_modes >= n)
+  if (o.n_modes > n)
     throw ModelError("asked for " + std::to_string(o.n_modes) + " modes, but the model has only " +
                      std::to_string(n) + " free DOFs");
   if (M.nonZeros() == 0) throw ModelError("the model has no mass: give materials a density or add point masses");
+  // Lanczos needs fewer wanted modes than DOFs; the dense solver can return them all.
+  if (o.method == EigenMethod::sparse && o.n_modes >= n)
+    throw ModelError("the sparse eigen-solver needs fewer modes (" + std::to_string(o.n_modes) + ") than free DOFs (" +
+                     std::to_string(n) + "); use method=\"dense\"");
 
   ModalResult r;
-  const bool dense = o.method == EigenMethod::dense || (o.method == EigenMethod::automatic && n <= 300);
+  const bool dense = o.method == EigenMethod::dense ||
+                     (o.method == EigenMethod::automatic && (n <= 300 || o.n_modes >= n));
   if (dense)
     solve_dense(K, M, map, o, r);
   else
@@ -136,7 +141,9 @@ Eigen::Index nth_mode_in_direction(const ModalResult& r, int direction, int rank
   for (Eigen::Index k = 0; k < r.n_modes(); ++k) {
     Eigen::Index dominant;
     r.effective_mass.row(k).maxCoeff(&dominant);
-    if (dominant == direction && r.effective_mass(k, direction) > 0 && seen++ == rank) return k;
+    // Antisymmetric modes have zero effective mass up to round-off: ignore those.
+    const bool participates = r.effective_mass(k, direction) > 1e-9 * r.total_mass[direction];
+    if (dominant == direction && participates && seen++ == rank) return k;
   }
   return -1;
 }

@@ -1,1 +1,29 @@
+include(Catch)
 
+# Catch2's main(), compiled once for all test programs.
+add_library(trestle_test_main OBJECT test_main.cpp)
+target_link_libraries(trestle_test_main PUBLIC Catch2::Catch2)
+
+function(trestle_test name)
+  add_executable(${name} ${name}.cpp $<TARGET_OBJECTS:trestle_test_main>)
+  target_link_libraries(${name} PRIVATE Catch2::Catch2 trestle::elements trestle::solvers trestle::io trestle_warnings)
+  target_compile_definitions(${name} PRIVATE TRESTLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TEST_PREFIX "${name}: ")
+endfunction()
+
+trestle_test(test_beam_elements)
+trestle_test(test_simple_models)
+trestle_test(test_grillage)
+trestle_test(test_deck_errors)
+trestle_test(test_solvers)
+trestle_test(test_examples)
+
+# The committed deck reference must equal what the program generates.
+add_test(NAME "deck reference is current"
+         COMMAND ${CMAKE_COMMAND} -DTRESTLE=$<TARGET_FILE:trestle>
+                 -DCOMMITTED=${PROJECT_SOURCE_DIR}/docs/deck-reference.md
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_deck_reference.cmake)
+# The command-line program: exit codes and one-line errors.
+add_test(NAME "cli reports bad input in one line"
+         COMMAND ${CMAKE_COMMAND} -DTRESTLE=$<TARGET_FILE:trestle> -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)

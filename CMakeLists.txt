@@ -32,6 +32,7 @@ add_subdirectory(elements)
 add_subdirectory(solvers)
 add_subdirectory(io)
 add_subdirectory(apps)
+add_subdirectory(bench)
 
 if(TRESTLE_BUILD_TESTS)
   enable_testing()

@@ -116,7 +116,7 @@ std::size_t Model::node_index(std::string_view ref, const SourceLocation& where)
     return i;
   }
   std::string hint = nodes_.empty() ? "no nodes are defined yet"
-                                    : std::to_string(nodes_.size()) + " nodes are defined, from '" +
+                                    : std::to_string(nodes_.size()) + (nodes_.size() == 1 ? " node is" : " nodes are") + " defined, from '" +
                                           nodes_.front().id + "' to '" + nodes_.back().id + "'";
   throw InputError(where, "no node with id '" + std::string(ref) + "' (" + hint +
                               "; a node must be defined before it is used)");

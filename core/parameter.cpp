@@ -221,7 +221,7 @@ ParamValue parse_param(const ParamSpec& spec, std::string_view text, const Sourc
       std::vector<Dof> v;
       for (auto w : words) {
         auto d = parse_dof(w);
-        if (!d) fail(spec, text, where, "DOF names from ux, uy, uz, rx, ry, rz");
+        if (!d) fail(spec, w, where, "DOF names from ux, uy, uz, rx, ry, rz");
         v.push_back(*d);
       }
       if (v.empty()) fail(spec, text, where, "at least one DOF name from ux, uy, uz, rx, ry, rz");

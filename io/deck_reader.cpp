@@ -3,6 +3,7 @@
 // built from them through the registries. Errors of either phase carry file:line:column.
 #include <pugixml.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <functional>
 #include <set>
@@ -128,7 +129,8 @@ class XmlReader {
     in.where = loc(n, src);
     for (pugi::xml_attribute a : n.attributes()) {
       const std::string_view name = a.name();
-      const SourceLocation where = src.attribute_location(n.offset_debug(), name);
+      const int occurrence = in.params.has(name) ? 2 : 1;
+      const SourceLocation where = src.attribute_location(n.offset_debug(), name, occurrence);
       const ParamSpec* spec = schema.find(name);
       if (!spec) throw InputError(where, "unknown attribute '" + std::string(name) + "' on <" + in.tag + ">; valid: " + attribute_names(schema));
       if (in.params.has(name)) throw InputError(where, "attribute '" + std::string(name) + "' is given twice");
@@ -164,8 +166,10 @@ class XmlReader {
                 const std::function<std::string()>& valid_names, std::vector<ItemInput>& out) {
     for (pugi::xml_node c : parent.children()) {
       if (c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata) {
-        if (std::string_view(c.value()).find_first_not_of(" \t\r\n") != std::string_view::npos)
-          throw InputError(loc(c, src), "unexpected text inside <" + std::string(parent.name()) + ">");
+        const auto first = std::string_view(c.value()).find_first_not_of(" \t\r\n");
+        if (first != std::string_view::npos)  // point at the text, not the whitespace before it
+          throw InputError(src.location(c.offset_debug() + static_cast<std::ptrdiff_t>(first)),
+                           "unexpected text inside <" + std::string(parent.name()) + ">");
         continue;
       }
       if (c.type() != pugi::node_element) continue;
@@ -189,10 +193,15 @@ class XmlReader {
                const std::function<std::string()>& valid_names, std::vector<ItemInput>& out) {
     static const Schema schema = include_schema();
     const ItemInput inc = item(c, src, schema);
+    if (active_.empty()) active_.push_back(fs::weakly_canonical(src.path()).string());  // the deck itself
     const fs::path base = fs::path(src.path()).parent_path();
     const fs::path file = base / inc.params.text("file");
     const std::string key = fs::weakly_canonical(file).string();
-    if (active_.count(key)) throw InputError(inc.params.where("file"), "include cycle: '" + file.string() + "' includes itself");
+    if (std::find(active_.begin(), active_.end(), key) != active_.end()) {
+      std::string chain;
+      for (const auto& f : active_) chain += fs::path(f).filename().string() + " -> ";
+      throw InputError(inc.params.where("file"), "include cycle: " + chain + fs::path(key).filename().string());
+    }
     if (active_.size() >= 32) throw InputError(inc.where, "includes nested more than 32 deep");
     std::unique_ptr<SourceText> text;
     try {
@@ -201,9 +210,9 @@ class XmlReader {
       throw InputError(inc.params.where("file"), "cannot include '" + file.string() + "': " + e.message());
     }
     pugi::xml_node root = open(std::move(text), "fragment");
-    active_.insert(key);
+    active_.push_back(key);
     children(root, source_of(root), resolve, valid_names, out);
-    active_.erase(key);
+    active_.pop_back();
   }
 
   static std::string attribute_names(const Schema& s) {
@@ -231,7 +240,7 @@ class XmlReader {
   std::vector<std::unique_ptr<pugi::xml_document>> documents_;
   std::vector<std::unique_ptr<SourceText>> sources_;
   std::map<const void*, const SourceText*> source_of_;
-  std::set<std::string> active_;
+  std::vector<std::string> active_;  // canonical paths of the files being included, outermost first
 };
 
 void build_model(const std::vector<ItemInput>& items, const Registries& r, Model& model) {

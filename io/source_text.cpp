@@ -4,12 +4,16 @@
 #include <cctype>
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 namespace trestle {
 
 SourceText SourceText::load(const std::string& path, std::size_t max_bytes) {
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw InputError({path, 0, 0}, "cannot open file: not a regular file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError({path, 0, 0}, std::string("cannot open file: ") + std::strerror(errno));
   in.seekg(0, std::ios::end);
@@ -37,7 +41,7 @@ SourceLocation SourceText::location(std::ptrdiff_t offset) const {
   return {path_, line, static_cast<int>(off - line_starts_[static_cast<std::size_t>(line - 1)]) + 1};
 }
 
-SourceLocation SourceText::attribute_location(std::ptrdiff_t tag_offset, std::string_view name) const {
+SourceLocation SourceText::attribute_location(std::ptrdiff_t tag_offset, std::string_view name, int occurrence) const {
   const std::string_view t = text_;
   std::size_t i = static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, tag_offset));
   auto is_name_char = [](char c) {
@@ -50,7 +54,7 @@ SourceLocation SourceText::attribute_location(std::ptrdiff_t tag_offset, std::st
     if (i >= t.size() || t[i] == '>' || t[i] == '/') break;
     const std::size_t start = i;
     while (i < t.size() && is_name_char(t[i])) ++i;
-    if (t.substr(start, i - start) == name) return location(static_cast<std::ptrdiff_t>(start));
+    if (t.substr(start, i - start) == name && --occurrence == 0) return location(static_cast<std::ptrdiff_t>(start));
     while (i < t.size() && t[i] != '"' && t[i] != '\'' && t[i] != '>') ++i;
     if (i >= t.size() || t[i] == '>') break;
     const char quote = t[i++];

@@ -22,7 +22,8 @@ class SourceText {
   SourceLocation location(std::ptrdiff_t offset) const;
   // Location of attribute `name` inside the start tag that begins at or after `tag_offset`;
   // the tag's own location when the attribute is not found there.
-  SourceLocation attribute_location(std::ptrdiff_t tag_offset, std::string_view name) const;
+  // `occurrence` 1 is the first attribute of that name, 2 a repeated one.
+  SourceLocation attribute_location(std::ptrdiff_t tag_offset, std::string_view name, int occurrence = 1) const;
 
  private:
   std::string path_;

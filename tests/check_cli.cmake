@@ -1,0 +1,86 @@
+# Checks the trestle command-line program: exit codes and one-line error messages.
+# Run as: cmake -DTRESTLE=<trestle binary> -DSOURCE=<repository root> -P check_cli.cmake
+foreach(var TRESTLE SOURCE)
+  if(NOT DEFINED ${var})
+    message(FATAL_ERROR "check_cli.cmake: pass -D${var}=...")
+  endif()
+endforeach()
+
+# Runs trestle with the given arguments; sets rc, out and err in the caller.
+function(run_trestle)
+  execute_process(COMMAND ${TRESTLE} ${ARGN}
+                  RESULT_VARIABLE result OUTPUT_VARIABLE output ERROR_VARIABLE error)
+  set(rc "${result}" PARENT_SCOPE)
+  set(out "${output}" PARENT_SCOPE)
+  set(err "${error}" PARENT_SCOPE)
+endfunction()
+
+# Fails unless `text` is exactly one line ending in a newline.
+function(require_one_line what text)
+  string(REGEX MATCHALL "\n" newlines "${text}")
+  list(LENGTH newlines n)
+  if(NOT n EQUAL 1 OR NOT text MATCHES "\n$")
+    message(FATAL_ERROR "${what}: expected exactly one line on stderr, got:\n${text}")
+  endif()
+endfunction()
+
+# 1. A valid deck: check succeeds.
+set(good "${SOURCE}/examples/seed-lab/lab-plate.xml")
+run_trestle(check "${good}")
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "trestle check ${good}: expected exit code 0, got '${rc}'\nstdout:\n${out}\nstderr:\n${err}")
+endif()
+if(NOT out MATCHES ": ok")
+  message(FATAL_ERROR "trestle check ${good}: expected '<deck>: ok' on stdout, got:\n${out}")
+endif()
+
+# 2. A deck with an unknown attribute: non-zero exit, one line "file:line:column: message".
+string(RANDOM LENGTH 8 ALPHABET "0123456789abcdef" tag)
+# A temporary directory outside the source tree (cmake -P runs in the caller's directory).
+if(DEFINED ENV{TMPDIR} AND IS_DIRECTORY "$ENV{TMPDIR}")
+  set(bad_dir "$ENV{TMPDIR}")
+else()
+  set(bad_dir "/tmp")
+endif()
+set(bad "${bad_dir}/trestle-check-cli-${tag}.xml")
+# The unknown attribute 'colour' is on line 3, column 14.
+file(WRITE "${bad}" "<trestle version=\"1\">\n<model>\n<node id=\"a\" colour=\"red\"/>\n</model>\n</trestle>\n")
+run_trestle(check "${bad}")
+file(REMOVE "${bad}")
+if(rc EQUAL 0 OR NOT rc MATCHES "^[0-9]+$")
+  message(FATAL_ERROR "trestle check <bad deck>: expected a non-zero exit code, got '${rc}'\nstderr:\n${err}")
+endif()
+require_one_line("trestle check <bad deck>" "${err}")
+string(FIND "${err}" "${bad}:3:14:" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "trestle check <bad deck>: expected '${bad}:3:14:' in the message, got:\n${err}")
+endif()
+if(NOT err MATCHES "unknown attribute 'colour'")
+  message(FATAL_ERROR "trestle check <bad deck>: expected the message to name the unknown attribute, got:\n${err}")
+endif()
+
+# 3. A deck that does not exist: non-zero exit, one line saying it cannot be opened.
+set(missing "${bad_dir}/trestle-check-cli-${tag}-no-such-deck.xml")
+run_trestle(static "${missing}")
+if(rc EQUAL 0 OR NOT rc MATCHES "^[0-9]+$")
+  message(FATAL_ERROR "trestle static <missing file>: expected a non-zero exit code, got '${rc}'\nstderr:\n${err}")
+endif()
+require_one_line("trestle static <missing file>" "${err}")
+if(NOT err MATCHES "cannot open")
+  message(FATAL_ERROR "trestle static <missing file>: expected 'cannot open' in the message, got:\n${err}")
+endif()
+string(FIND "${err}" "${missing}" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "trestle static <missing file>: expected the file name in the message, got:\n${err}")
+endif()
+
+# 4. --help succeeds.
+run_trestle(--help)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "trestle --help: expected exit code 0, got '${rc}'\nstderr:\n${err}")
+endif()
+if(NOT out MATCHES "check")
+  message(FATAL_ERROR "trestle --help: expected the subcommands in the help text, got:\n${out}")
+endif()
+
+message(STATUS "trestle command line: all checks passed")

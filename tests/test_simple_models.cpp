@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/assembly.hpp"
 #include "core/dof_map.hpp"
 #include "solvers/modal_solver.hpp"
 #include "solvers/static_solver.hpp"
@@ -134,4 +135,44 @@ TEST_CASE("point mass on a spring: f = sqrt(k/m) / (2 pi), translation and rotat
   // The vertical mode carries the whole mass in z, the rotational one none.
   CHECK_THAT(r.effective_mass(0, 2), WithinRel(25.0, 1e-12));
   CHECK(r.effective_mass(1, 2) < 1e-20);
+}
+
+TEST_CASE("lumped mass: same total mass, frequencies converge to the same beam from below") {
+  // Lumped mass drops the rotary terms, so its frequencies sit below the consistent ones
+  // and approach the closed form as the mesh refines.
+  const double f1 = std::pow(pi / span, 2) * std::sqrt(E * I / (rho * A)) / (2 * pi);
+  double previous_error = 1;
+  for (int n : {10, 20, 40}) {
+    std::string text = ss_beam(n);
+    for (std::size_t p = text.find("section=\"rect\""); p != std::string::npos; p = text.find("section=\"rect\"", p + 1))
+      text.insert(p + 14, " mass=\"lumped\"");
+    const Deck d = test::deck(text);
+    const DofMap map(*d.model);
+    ModalOptions o;
+    o.n_modes = 1;
+    const auto r = solve_modal(*d.model, map, o);
+    const double error = (f1 - r.frequency_hz(0)) / f1;
+    CHECK(error > 0);
+    CHECK(error < previous_error / 3);  // second-order convergence: about 4x per halving
+    previous_error = error;
+  }
+  CHECK(previous_error < 1e-3);
+}
+
+TEST_CASE("dashpots assemble into the damping matrix") {
+  const std::string deck = test::in_model(R"(
+<node id="a"/><node id="b" x="1"/>
+<fix node="a" dofs="ux ry"/><fix node="b" dofs="ux ry"/>
+<spring id="g" n1="a" dof="uz" k="100" c="7"/>
+<spring id="ab" n1="a" n2="b" dof="uz" c="3"/>
+)", 2);
+  const Deck d = test::deck(deck);
+  const DofMap map(*d.model);
+  REQUIRE(model_has_damping(*d.model));
+  const Eigen::MatrixXd C(assemble(*d.model, map, MatrixKind::damping));
+  const int a = map.equation(0, Dof::uz), b = map.equation(1, Dof::uz);
+  CHECK(C(a, a) == 10.0);
+  CHECK(C(b, b) == 3.0);
+  CHECK(C(a, b) == -3.0);
+  CHECK(C(b, a) == -3.0);
 }

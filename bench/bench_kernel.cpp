@@ -45,9 +45,14 @@ void run(int n_lines, int n_div) {
   g.n_div = n_div;
   g.thickness = 0.25;
   g.material = &model.material("steel");
-  g.supports = {{0.0, {Dof::ux, Dof::uy, Dof::uz}, {}, {}, {}}, {20.0, {Dof::uy, Dof::uz}, {}, {}, {}}};
+  GrillageSupport pin, roller;
+  pin.x = 0.0;
+  pin.fixed = support_type_dofs("pin");
+  roller.x = 20.0;
+  roller.fixed = support_type_dofs("roller");
+  g.supports = {pin, roller};
   const auto layout = generate_grillage(g, model);
-  model.add_load({layout.node[static_cast<std::size_t>(n_lines / 2)][static_cast<std::size_t>(n_div / 2)], Dof::uz, -1e5, {}});
+  model.add_load(NodalLoad::constant(layout.node[static_cast<std::size_t>(n_lines / 2)][static_cast<std::size_t>(n_div / 2)], Dof::uz, -1e5));
   const double t_generate = seconds_since(t0);
 
   t0 = clock::now();

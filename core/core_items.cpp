@@ -91,16 +91,23 @@ Schema nodal_load_schema() {
                           std::string(is_rotation(dof) ? "Moment about " : "Force along ") +
                               "global " + std::string(dof_name(dof)).substr(1) + ".")
               .optional());
+  s.add(ParamSpec::text("function", "Time function scaling the load in transient analysis (default: constant).").optional());
+  s.add(ParamSpec::text("case", "Load case name, for an initial static state.").defaults_to("main"));
   return s;
 }
 
 void build_nodal_load(const ItemInput& in, Model& model) {
   const auto& p = in.params;
   const std::size_t node = model.node_index(p.text("node"), p.where("node"));
+  std::shared_ptr<const TimeFunction> function;
+  if (p.has("function")) function = model.time_function(p.text("function"), p.where("function"));
   bool any = false;
   for (const auto& [name, dof] : load_components) {
     if (!p.has(name)) continue;
-    model.add_load({node, dof, p.real(name), p.where(name)});
+    NodalLoad load = NodalLoad::constant(node, dof, p.real(name), p.where(name));
+    load.function = function;
+    load.load_case = p.text("case");
+    model.add_load(std::move(load));
     any = true;
   }
   if (!any) throw InputError(in.where, "nodal_load: give at least one of fx, fy, fz, mx, my, mz");
@@ -114,6 +121,7 @@ void register_core_items(Registries& r) {
   r.model_items.add("section", {section_schema(), build_section});
   r.model_items.add("fix", {fix_schema(), build_fix});
   r.model_items.add("nodal_load", {nodal_load_schema(), build_nodal_load});
+  register_load_items(r);
 }
 
 }  // namespace trestle

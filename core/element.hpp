@@ -46,6 +46,15 @@ class Element {
   // Forces the element exerts on its nodes' DOFs, in global axes, for element displacements
   // `u` ordered like dofs(). The default is the linear-elastic K u.
   virtual Eigen::VectorXd nodal_forces(const Eigen::VectorXd& u) const { return stiffness() * u; }
+  // The same in the element's own axes where it has them (a beam: N, Vy, Vz, T, My, Mz at each
+  // end); the default is the global form.
+  virtual Eigen::VectorXd local_end_forces(const Eigen::VectorXd& u) const { return nodal_forces(u); }
+
+  // Line elements: the 3 x n matrix N(xi) that maps the element's DOFs to the global
+  // translation of the point at fraction xi (0..1) of its length, with the element's own
+  // shape functions. A force F at that point is then the nodal load N' F. Returns an empty
+  // matrix for elements that are not lines.
+  virtual Eigen::MatrixXd interpolation(double /*xi*/) const { return {}; }
 
  protected:
   Eigen::MatrixXd zero() const {

@@ -146,4 +146,27 @@ const Element& Model::element(std::string_view id, const SourceLocation& where) 
   throw InputError(where, "no element with id '" + std::string(id) + "'");
 }
 
+void Model::add_time_function(const std::string& id, std::shared_ptr<const TimeFunction> f,
+                              const SourceLocation& where) {
+  if (!functions_.emplace(id, std::move(f)).second)
+    throw InputError(where, "duplicate time function id '" + id + "'");
+}
+
+std::shared_ptr<const TimeFunction> Model::time_function(std::string_view id, const SourceLocation& where) const {
+  if (auto it = functions_.find(id); it != functions_.end()) return it->second;
+  throw InputError(where, "no time function with id '" + std::string(id) + "'; defined: " + known_ids(functions_));
+}
+
+void Model::add_deck_grid(DeckGrid grid) {
+  const std::string id = grid.id;
+  grids_.insert_or_assign(id, std::move(grid));
+}
+
+const DeckGrid& Model::deck_grid(std::string_view id, const SourceLocation& where) const {
+  if (auto it = grids_.find(id); it != grids_.end()) return it->second;
+  throw InputError(where, "no grillage with id '" + std::string(id) + "'; defined: " + known_ids(grids_));
+}
+
+void Model::add_moving_load(std::shared_ptr<const MovingLoad> load) { moving_loads_.push_back(std::move(load)); }
+
 }  // namespace trestle

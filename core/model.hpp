@@ -13,6 +13,7 @@
 #include "core/element.hpp"
 #include "core/errors.hpp"
 #include "core/parameter.hpp"
+#include "core/time_function.hpp"
 
 namespace trestle {
 
@@ -44,9 +45,28 @@ struct Section {
 struct NodalLoad {
   std::size_t node;
   Dof dof;
-  double value;  // N or N*m
+  double value;  // N or N*m: the reference value (static analysis), scaled by `function` in time
   SourceLocation where;
+  std::shared_ptr<const TimeFunction> function;  // null: constant
+  std::string load_case = "main";
+
+  static NodalLoad constant(std::size_t node, Dof dof, double value, SourceLocation where = {}) {
+    NodalLoad l{node, dof, value, std::move(where), nullptr};
+    return l;
+  }
 };
+
+// The node grid and longitudinal members of a generated deck (a grillage), kept so that lanes
+// can be laid on it. Element pointers stay valid for the model's life.
+struct DeckGrid {
+  std::string id;
+  std::vector<double> stations;                       // x of each station
+  std::vector<double> lines;                          // y of each longitudinal line
+  std::vector<std::vector<std::size_t>> node;         // node[line][station]
+  std::vector<std::vector<const Element*>> members;   // members[line][segment], along +x
+};
+
+class MovingLoad;
 
 class Model {
  public:
@@ -63,11 +83,17 @@ class Model {
   void add_element(std::unique_ptr<Element> e);
   void fix(std::size_t node, Dof dof, const SourceLocation& where = {});
   void add_load(NodalLoad load);
+  void add_time_function(const std::string& id, std::shared_ptr<const TimeFunction> f, const SourceLocation& where);
+  void add_deck_grid(DeckGrid grid);
+  void add_moving_load(std::shared_ptr<const MovingLoad> load);
 
   const std::vector<Node>& nodes() const { return nodes_; }
   const std::vector<std::unique_ptr<Element>>& elements() const { return elements_; }
   const std::set<std::pair<std::size_t, Dof>>& fixed() const { return fixed_; }
   const std::vector<NodalLoad>& loads() const { return loads_; }
+  const std::vector<std::shared_ptr<const MovingLoad>>& moving_loads() const { return moving_loads_; }
+  std::shared_ptr<const TimeFunction> time_function(std::string_view id, const SourceLocation& where = {}) const;
+  const DeckGrid& deck_grid(std::string_view id, const SourceLocation& where = {}) const;
   std::size_t n_nodes() const { return nodes_.size(); }
 
   // Lookups that throw InputError at `where` when the id is unknown. A node reference may
@@ -90,6 +116,9 @@ class Model {
   std::map<std::string, std::size_t, std::less<>> element_ids_;
   std::set<std::pair<std::size_t, Dof>> fixed_;
   std::vector<NodalLoad> loads_;
+  std::map<std::string, std::shared_ptr<const TimeFunction>, std::less<>> functions_;
+  std::map<std::string, DeckGrid, std::less<>> grids_;
+  std::vector<std::shared_ptr<const MovingLoad>> moving_loads_;
 };
 
 }  // namespace trestle

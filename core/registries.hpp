@@ -33,5 +33,7 @@ struct Registries {
 
 // Nodes, materials, sections, fixed DOFs and nodal loads.
 void register_core_items(Registries& registries);
+// Time functions and moving loads (called by register_core_items).
+void register_load_items(Registries& registries);
 
 }  // namespace trestle

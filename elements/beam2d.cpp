@@ -20,7 +20,7 @@ Beam2d::Beam2d(std::string id, std::size_t n1, std::size_t n2, const Vec3& x1, c
   sin_ = dz / length_;
 }
 
-Eigen::MatrixXd Beam2d::to_global(const Eigen::MatrixXd& local) const {
+Eigen::MatrixXd Beam2d::transformation() const {
   // Local (u, w, theta) from global (ux, uz, ry): u = c ux + s uz, w = -s ux + c uz, and the
   // rotation axis (y) is shared.
   Eigen::Matrix3d r;
@@ -28,7 +28,23 @@ Eigen::MatrixXd Beam2d::to_global(const Eigen::MatrixXd& local) const {
   Eigen::MatrixXd T = Eigen::MatrixXd::Zero(6, 6);
   T.block<3, 3>(0, 0) = r;
   T.block<3, 3>(3, 3) = r;
+  return T;
+}
+
+Eigen::MatrixXd Beam2d::to_global(const Eigen::MatrixXd& local) const {
+  const Eigen::MatrixXd T = transformation();
   return T.transpose() * local * T;
+}
+
+Eigen::MatrixXd Beam2d::interpolation(double xi) const {
+  const Eigen::Vector4d h = beam::hermite(xi, length_);
+  Eigen::MatrixXd n = Eigen::MatrixXd::Zero(2, 6);  // local (u, w) from local DOFs
+  n(0, 0) = 1 - xi;
+  n(0, 3) = xi;
+  n(1, 1) = h[0], n(1, 2) = -h[1], n(1, 4) = h[2], n(1, 5) = -h[3];
+  Eigen::MatrixXd to_xz(3, 2);  // global (x, y, z) from local (u, w)
+  to_xz << cos_, -sin_, 0, 0, sin_, cos_;
+  return to_xz * n * transformation();
 }
 
 Eigen::MatrixXd Beam2d::stiffness() const {
@@ -51,6 +67,10 @@ Eigen::MatrixXd Beam2d::mass() const {
   beam::scatter(mm, beam::bar_consistent_mass(m), {0, 3});
   beam::scatter(mm, beam::flip_rotation_sign(beam::bending_consistent_mass(m, length_)), {1, 2, 4, 5});
   return to_global(mm);
+}
+
+Eigen::VectorXd Beam2d::local_end_forces(const Eigen::VectorXd& u) const {
+  return transformation() * (stiffness() * u);
 }
 
 }  // namespace trestle

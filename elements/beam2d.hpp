@@ -19,9 +19,12 @@ class Beam2d final : public Element {
   Eigen::MatrixXd mass() const override;
   bool has_mass() const override { return props_.mass_per_length > 0; }
   double length() const { return length_; }
+  Eigen::MatrixXd interpolation(double xi) const override;
+  Eigen::VectorXd local_end_forces(const Eigen::VectorXd& u) const override;
 
  private:
   Eigen::MatrixXd to_global(const Eigen::MatrixXd& local) const;
+  Eigen::MatrixXd transformation() const;  // 6 x 6: local (u, w, theta) from global
   std::vector<DofRef> dofs_;
   double length_, cos_, sin_;
   BeamProperties props_;

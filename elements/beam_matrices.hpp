@@ -65,3 +65,13 @@ void scatter(Eigen::MatrixXd& into, const Block& block, const int (&idx)[N]) {
 }
 
 }  // namespace trestle::beam
+
+namespace trestle::beam {
+
+// Cubic Hermite shape functions at xi for (w1, dw/dx1, w2, dw/dx2) on a member of length L.
+inline Eigen::Vector4d hermite(double xi, double L) {
+  const double x2 = xi * xi, x3 = x2 * xi;
+  return {1 - 3 * x2 + 2 * x3, L * (xi - 2 * x2 + x3), 3 * x2 - 2 * x3, L * (x3 - x2)};
+}
+
+}  // namespace trestle::beam

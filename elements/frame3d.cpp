@@ -57,10 +57,30 @@ Eigen::MatrixXd Frame3d::local_mass() const {
   return mm;
 }
 
-Eigen::MatrixXd Frame3d::to_global(const Eigen::MatrixXd& local) const {
+Eigen::MatrixXd Frame3d::transformation() const {
   Eigen::MatrixXd T = Eigen::MatrixXd::Zero(12, 12);
   for (int b = 0; b < 4; ++b) T.block<3, 3>(3 * b, 3 * b) = rotation_;
+  return T;
+}
+
+Eigen::MatrixXd Frame3d::to_global(const Eigen::MatrixXd& local) const {
+  const Eigen::MatrixXd T = transformation();
   return T.transpose() * local * T;
+}
+
+Eigen::MatrixXd Frame3d::interpolation(double xi) const {
+  // Local translation: linear along the axis, Hermite across it (theta_y = -dw/dx).
+  const Eigen::Vector4d h = beam::hermite(xi, length_);
+  Eigen::MatrixXd n = Eigen::MatrixXd::Zero(3, 12);
+  n(0, 0) = 1 - xi;
+  n(0, 6) = xi;
+  n(1, 1) = h[0], n(1, 5) = h[1], n(1, 7) = h[2], n(1, 11) = h[3];
+  n(2, 2) = h[0], n(2, 4) = -h[1], n(2, 8) = h[2], n(2, 10) = -h[3];
+  return rotation_.transpose() * n * transformation();
+}
+
+Eigen::VectorXd Frame3d::local_end_forces(const Eigen::VectorXd& u) const {
+  return local_stiffness() * (transformation() * u);
 }
 
 Eigen::MatrixXd Frame3d::stiffness() const { return to_global(local_stiffness()); }

@@ -30,10 +30,13 @@ class Frame3d final : public Element {
   // Rows are local x, y, z in global components.
   const Eigen::Matrix3d& rotation() const { return rotation_; }
   Eigen::MatrixXd local_stiffness() const;
+  Eigen::MatrixXd interpolation(double xi) const override;
+  Eigen::VectorXd local_end_forces(const Eigen::VectorXd& u) const override;
   Eigen::MatrixXd local_mass() const;
 
  private:
   Eigen::MatrixXd to_global(const Eigen::MatrixXd& local) const;
+  Eigen::MatrixXd transformation() const;  // 12 x 12: local DOFs from global
   std::vector<DofRef> dofs_;
   double length_;
   Eigen::Matrix3d rotation_;

@@ -99,11 +99,15 @@ GrillageLayout generate_grillage(const GrillageSpec& spec, Model& model) {
     }
 
   const Material& mat = *spec.material;
-  auto add_member = [&](std::string id, std::size_t a, std::size_t b, const BeamProperties& p) {
+  DeckGrid grid{spec.id, g.stations, g.lines, g.node, {}};
+  grid.members.resize(static_cast<std::size_t>(n_lines));
+  auto add_member = [&](std::string id, std::size_t a, std::size_t b, const BeamProperties& p) -> const Element* {
     auto e = std::make_unique<Frame3d>(std::move(id), a, b, model.nodes()[a].x, model.nodes()[b].x,
                                        Vec3{0, 0, 1}, p);
     e->set_where(spec.where);
+    const Element* raw = e.get();
     model.add_element(std::move(e));
+    return raw;
   };
 
   for (int j = 0; j < n_lines; ++j) {
@@ -115,8 +119,8 @@ GrillageLayout generate_grillage(const GrillageSpec& spec, Model& model) {
     else
       p = BeamProperties::from(mat, edge && spec.edge ? *spec.edge : *spec.longitudinal, spec.mass_form);
     for (std::size_t i = 0; i + 1 < n_st; ++i)
-      add_member(spec.id + ".L" + std::to_string(j + 1) + "." + std::to_string(i + 1), g.node[jj][i],
-                 g.node[jj][i + 1], p);
+      grid.members[jj].push_back(add_member(spec.id + ".L" + std::to_string(j + 1) + "." + std::to_string(i + 1),
+                                            g.node[jj][i], g.node[jj][i + 1], p));
   }
   for (std::size_t i = 0; i < n_st; ++i) {
     BeamProperties p;
@@ -153,6 +157,7 @@ GrillageLayout generate_grillage(const GrillageSpec& spec, Model& model) {
       }
     }
   }
+  model.add_deck_grid(std::move(grid));
   return g;
 }
 

@@ -10,6 +10,10 @@ namespace trestle {
 struct CholmodFactor::Impl {
   cholmod_common common;
   cholmod_factor* L = nullptr;
+  // Workspace reused by solve(b, x): CHOLMOD's solution and scratch arrays.
+  cholmod_dense* X = nullptr;
+  cholmod_dense* Y = nullptr;
+  cholmod_dense* E = nullptr;
   // Pattern of the last analysed matrix, to skip re-analysis when only values change.
   std::vector<int> outer, inner;
 
@@ -21,6 +25,8 @@ struct CholmodFactor::Impl {
   }
   ~Impl() {
     if (L) cholmod_free_factor(&L, &common);
+    for (cholmod_dense** d : {&X, &Y, &E})
+      if (*d) cholmod_free_dense(d, &common);
     cholmod_finish(&common);
   }
 };
@@ -135,6 +141,16 @@ Eigen::MatrixXd CholmodFactor::solve(const Eigen::MatrixXd& B) const {
   Eigen::MatrixXd out = Eigen::Map<Eigen::MatrixXd>(static_cast<double*>(x->x), B.rows(), B.cols());
   cholmod_free_dense(&x, &impl_->common);
   return out;
+}
+
+void CholmodFactor::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
+  if (!factored()) throw SolverError("CholmodFactor::solve called without a valid factor");
+  if (b.size() != n_) throw SolverError("CholmodFactor::solve: right-hand side has the wrong size");
+  cholmod_dense rhs = dense_view(const_cast<double*>(b.data()), n_, 1);
+  auto& m = *impl_;
+  if (!cholmod_solve2(CHOLMOD_A, m.L, &rhs, nullptr, &m.X, nullptr, &m.Y, &m.E, &m.common))
+    throw SolverError("CHOLMOD solve failed");
+  x = Eigen::Map<const Eigen::VectorXd>(static_cast<const double*>(m.X->x), n_);
 }
 
 Eigen::VectorXd CholmodFactor::solve(const Eigen::VectorXd& b) const {

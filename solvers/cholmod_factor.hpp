@@ -38,6 +38,8 @@ class CholmodFactor {
   Eigen::Index size() const { return n_; }
 
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
+  // Solves A x = b into x without allocating after the first call (the time-stepping path).
+  void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
   // Solves for several right-hand sides at once (columns of B).
   Eigen::MatrixXd solve(const Eigen::MatrixXd& B) const;
   // CHOLMOD's cheap estimate of the reciprocal condition number.

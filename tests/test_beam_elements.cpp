@@ -61,8 +61,8 @@ std::pair<Eigen::Vector3d, Eigen::Vector3d> tip_response(Cantilever& c, const Ei
                                                           const Eigen::Vector3d& m_local) {
   const Eigen::Vector3d f = c.R.transpose() * f_local, m = c.R.transpose() * m_local;
   for (int k = 0; k < 3; ++k) {
-    if (f[k] != 0) c.model.add_load({c.tip, static_cast<Dof>(k), f[k], {}});
-    if (m[k] != 0) c.model.add_load({c.tip, static_cast<Dof>(k + 3), m[k], {}});
+    if (f[k] != 0) c.model.add_load(NodalLoad::constant(c.tip, static_cast<Dof>(k), f[k]));
+    if (m[k] != 0) c.model.add_load(NodalLoad::constant(c.tip, static_cast<Dof>(k + 3), m[k]));
   }
   const DofMap map(c.model);
   const StaticResult r = solve_static(c.model, map);
@@ -144,9 +144,9 @@ TEST_CASE("beam2d cantilever, horizontal and inclined: tip force and moment") {
     for (Dof d : all_dofs_2d) m.fix(0, d);
     const double P = 1000.0, M = 300.0;
     // Force normal to the member (local z = (-s, c) in x-z), moment about y.
-    m.add_load({static_cast<std::size_t>(n), Dof::ux, -s * P, {}});
-    m.add_load({static_cast<std::size_t>(n), Dof::uz, c * P, {}});
-    m.add_load({static_cast<std::size_t>(n), Dof::ry, M, {}});
+    m.add_load(NodalLoad::constant(static_cast<std::size_t>(n), Dof::ux, -s * P));
+    m.add_load(NodalLoad::constant(static_cast<std::size_t>(n), Dof::uz, c * P));
+    m.add_load(NodalLoad::constant(static_cast<std::size_t>(n), Dof::ry, M));
     const DofMap map(m);
     const auto r = solve_static(m, map);
     const double ux = dof_value(map, r.displacement, n, Dof::ux), uz = dof_value(map, r.displacement, n, Dof::uz);

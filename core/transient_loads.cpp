@@ -1,0 +1,96 @@
+#include "core/transient_loads.hpp"
+
+namespace trestle {
+
+void SparseLoad::clear() {
+  free_eq.clear();
+  free_value.clear();
+  fixed_index.clear();
+  fixed_value.clear();
+}
+
+void SparseLoad::scatter(Eigen::VectorXd& f) const {
+  for (std::size_t k = 0; k < free_eq.size(); ++k) f[free_eq[k]] += free_value[k];
+}
+
+TransientLoads::TransientLoads(const Model& model, const DofMap& map, double gravity)
+    : model_(model), map_(map), gravity_(gravity) {
+  for (const auto& m : model.moving_loads()) has_masses_ = has_masses_ || m->has_mass();
+}
+
+namespace {
+void add_dof(const DofMap& map, std::size_t node, Dof dof, double v, SparseLoad& out) {
+  if (v == 0) return;
+  if (int eq = map.equation(node, dof); eq >= 0) {
+    out.free_eq.push_back(eq);
+    out.free_value.push_back(v);
+  } else {
+    out.fixed_index.push_back(map.fixed_index(node, dof));
+    out.fixed_value.push_back(v);
+  }
+}
+}  // namespace
+
+void TransientLoads::add_point_force(const DeckPoint& p, double force_down, SparseLoad& out) const {
+  for (const auto& part : p.parts) {
+    // Work-equivalent nodal loads N' F of a vertical force.
+    const Eigen::MatrixXd N = part.element->interpolation(part.xi);
+    const Eigen::VectorXd f = N.row(2).transpose() * (-force_down * part.weight);
+    const auto& dofs = part.element->dofs();
+    for (std::size_t i = 0; i < dofs.size(); ++i) add_dof(map_, dofs[i].node, dofs[i].dof, f[static_cast<Eigen::Index>(i)], out);
+  }
+}
+
+void TransientLoads::evaluate(double t, SparseLoad& out) const {
+  out.clear();
+  for (const auto& load : model_.loads())
+    add_dof(map_, load.node, load.dof, load.value * (load.function ? (*load.function)(t) : 1.0), out);
+  DeckPoint p;
+  for (const auto& m : model_.moving_loads())
+    for (std::size_t k = 0; k < m->axles().size(); ++k) {
+      m->lane().locate(m->axle_position(k, t), p);
+      if (!p.on_deck()) continue;
+      const Axle& a = m->axles()[k];
+      add_point_force(p, a.force + a.mass * gravity_, out);
+    }
+}
+
+void TransientLoads::evaluate_case(const std::string& load_case, SparseLoad& out) const {
+  out.clear();
+  for (const auto& load : model_.loads())
+    if (load.load_case == load_case) add_dof(map_, load.node, load.dof, load.value, out);
+}
+
+void TransientLoads::point_shape(const DeckPoint& p, AttachedMass& m) const {
+  m.eq.clear();
+  m.shape.clear();
+  for (const auto& part : p.parts) {
+    const Eigen::MatrixXd N = part.element->interpolation(part.xi);
+    const auto& dofs = part.element->dofs();
+    for (std::size_t i = 0; i < dofs.size(); ++i) {
+      const int eq = map_.equation(dofs[i].node, dofs[i].dof);
+      const double n = N(2, static_cast<Eigen::Index>(i)) * part.weight;
+      if (eq >= 0 && n != 0) {
+        m.eq.push_back(eq);
+        m.shape.push_back(n);
+      }
+    }
+  }
+}
+
+void TransientLoads::attached_masses(double t, std::vector<AttachedMass>& out) const {
+  out.clear();
+  DeckPoint p;
+  for (const auto& m : model_.moving_loads())
+    for (std::size_t k = 0; k < m->axles().size(); ++k) {
+      const Axle& a = m->axles()[k];
+      if (a.mass <= 0) continue;
+      m->lane().locate(m->axle_position(k, t), p);
+      if (!p.on_deck()) continue;
+      AttachedMass am{a.mass, {}, {}};
+      point_shape(p, am);
+      out.push_back(std::move(am));
+    }
+}
+
+}  // namespace trestle

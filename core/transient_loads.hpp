@@ -1,0 +1,52 @@
+#pragma once
+// Evaluates the time-dependent loads of a model (nodal loads scaled by their time functions,
+// moving loads distributed by shape functions) as sparse lists of equation contributions,
+// so that a modal solver projects only the loaded DOFs.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "core/dof_map.hpp"
+#include "core/model.hpp"
+#include "core/moving_load.hpp"
+
+namespace trestle {
+
+// Contributions to the free DOFs (eq >= 0) and to fixed DOFs (for reactions).
+struct SparseLoad {
+  std::vector<int> free_eq;
+  std::vector<double> free_value;
+  std::vector<int> fixed_index;
+  std::vector<double> fixed_value;
+  void clear();
+  void scatter(Eigen::VectorXd& f_free) const;  // adds into a dense free-DOF vector
+};
+
+// A moving mass attached at a deck point for one step: its inertia is m N' N (vertical only).
+struct AttachedMass {
+  double mass;
+  std::vector<int> eq;        // free equations the point moves with
+  std::vector<double> shape;  // vertical displacement of the point per unit of each eq
+};
+
+class TransientLoads {
+ public:
+  TransientLoads(const Model& model, const DofMap& map, double gravity = 9.81);
+  // Loads at time t. Moving masses add their weight m g (and their axle force).
+  void evaluate(double t, SparseLoad& out) const;
+  // The moving masses on the deck at time t.
+  void attached_masses(double t, std::vector<AttachedMass>& out) const;
+  bool has_moving_masses() const { return has_masses_; }
+  // Static loads of one case (reference values, no time function), for an initial state.
+  void evaluate_case(const std::string& load_case, SparseLoad& out) const;
+
+ private:
+  void add_point_force(const DeckPoint& p, double force_down, SparseLoad& out) const;
+  void point_shape(const DeckPoint& p, AttachedMass& m) const;
+  const Model& model_;
+  const DofMap& map_;
+  double gravity_;
+  bool has_masses_ = false;
+};
+
+}  // namespace trestle

@@ -1,0 +1,76 @@
+#include "solvers/generalized_alpha.hpp"
+
+#include <stdexcept>
+#include <string>
+
+#include "core/errors.hpp"
+
+namespace trestle {
+
+IntegratorParameters IntegratorParameters::newmark(double beta, double gamma) { return {0, 0, beta, gamma}; }
+
+IntegratorParameters IntegratorParameters::generalized_alpha(double rho) {
+  if (!(rho >= 0 && rho <= 1)) throw std::invalid_argument("rho_inf must lie in [0, 1]");
+  const double am = (2 * rho - 1) / (rho + 1), af = rho / (rho + 1);
+  const double g = 0.5 - am + af;
+  return {am, af, 0.25 * (1 - am + af) * (1 - am + af), g};
+}
+
+GeneralizedAlpha::GeneralizedAlpha(SecondOrderSystem& system, double dt, IntegratorParameters p)
+    : sys_(system), dt_(dt), p_(p) {
+  if (!(dt > 0)) throw std::invalid_argument("the time step must be positive");
+  refactor();
+}
+
+void GeneralizedAlpha::refactor() {
+  sys_.factor_effective(1 - p_.alpha_m, (1 - p_.alpha_f) * p_.gamma * dt_, (1 - p_.alpha_f) * p_.beta * dt_ * dt_);
+}
+
+void GeneralizedAlpha::initialize(double t0, const Eigen::VectorXd& u0, const Eigen::VectorXd& v0,
+                                  const Eigen::VectorXd& f0) {
+  const auto n = sys_.size();
+  DynamicState s{t0, u0, v0, Eigen::VectorXd::Zero(n), f0};
+  Eigen::VectorXd r = f0;
+  sys_.add_damping_times(v0, -1, r);
+  sys_.add_stiffness_times(u0, -1, r);
+  if (r.lpNorm<Eigen::Infinity>() > 1e-12 * std::max(1.0, f0.lpNorm<Eigen::Infinity>())) {
+    try {
+      sys_.factor_effective(1, 0, 0);
+    } catch (const SolverError&) {
+      throw SolverError("the initial acceleration needs M a0 = f0 - C v0 - K u0, but the mass matrix is singular; "
+                        "start at rest or in static equilibrium, or give every DOF mass");
+    }
+    sys_.solve_effective(r, s.a);
+    refactor();
+  }
+  initialize(s);
+}
+
+void GeneralizedAlpha::initialize(const DynamicState& s) {
+  state_ = s;
+  trial_ = s;
+}
+
+const DynamicState& GeneralizedAlpha::solve_step(const Eigen::VectorXd& f_next) {
+  const double dt = dt_, b = p_.beta, g = p_.gamma, am = p_.alpha_m, af = p_.alpha_f;
+  const DynamicState& s = state_;
+  u_pred_ = s.u + dt * s.v + (dt * dt * (0.5 - b)) * s.a;
+  v_pred_ = s.v + (dt * (1 - g)) * s.a;
+  rhs_ = (1 - af) * f_next + af * s.f;
+  if (am != 0) sys_.add_mass_times(s.a, -am, rhs_);
+  tmp_ = (1 - af) * v_pred_ + af * s.v;
+  sys_.add_damping_times(tmp_, -1, rhs_);
+  tmp_ = (1 - af) * u_pred_ + af * s.u;
+  sys_.add_stiffness_times(tmp_, -1, rhs_);
+  sys_.solve_effective(rhs_, trial_.a);
+  trial_.u = u_pred_ + (b * dt * dt) * trial_.a;
+  trial_.v = v_pred_ + (g * dt) * trial_.a;
+  trial_.f = f_next;
+  trial_.t = s.t + dt;
+  return trial_;
+}
+
+// The old state goes to trial_, whose every field the next solve_step overwrites.
+void GeneralizedAlpha::commit() { std::swap(state_, trial_); }
+
+}  // namespace trestle

@@ -1,0 +1,46 @@
+#pragma once
+// The second-order system of an assembled FE model: sparse K, M, C, with the effective matrix
+// factored by CHOLMOD. Moving masses can be attached for a step: their rank-one inertia terms
+// enter through a Woodbury update of the same factor, so the factor is never redone.
+
+#include <vector>
+
+#include "core/assembly.hpp"
+#include "core/transient_loads.hpp"
+#include "solvers/cholmod_factor.hpp"
+#include "solvers/second_order_system.hpp"
+
+namespace trestle {
+
+class SparseSystem final : public SecondOrderSystem {
+ public:
+  SparseSystem(SparseMatrix K, SparseMatrix M, SparseMatrix C);
+
+  Eigen::Index size() const override { return K_.rows(); }
+  void add_mass_times(const Eigen::VectorXd& x, double s, Eigen::VectorXd& y) const override;
+  void add_damping_times(const Eigen::VectorXd& x, double s, Eigen::VectorXd& y) const override;
+  void add_stiffness_times(const Eigen::VectorXd& x, double s, Eigen::VectorXd& y) const override;
+  void factor_effective(double cm, double cc, double ck) override;
+  void solve_effective(const Eigen::VectorXd& b, Eigen::VectorXd& x) const override;
+
+  // Point masses that move with the deck for the coming step (replaces the previous set).
+  void attach_masses(const std::vector<AttachedMass>& masses);
+  // How many times the effective matrix was factored (the benchmark reports it).
+  int factorizations() const { return factorizations_; }
+  const SparseMatrix& K() const { return K_; }
+  const SparseMatrix& M() const { return M_; }
+  const SparseMatrix& C() const { return C_; }
+
+ private:
+  SparseMatrix K_, M_, C_;
+  bool has_damping_;
+  CholmodFactor factor_;
+  double cm_ = 0, cc_ = 0, ck_ = 0;
+  std::vector<AttachedMass> attached_;
+  Eigen::MatrixXd woodbury_Z_;  // A^-1 U for the attached masses
+  Eigen::MatrixXd woodbury_S_;  // (D^-1 + U' A^-1 U)^-1
+  int factorizations_ = 0;
+  void update_woodbury();
+};
+
+}  // namespace trestle

@@ -1,0 +1,200 @@
+#include "solvers/transient.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "core/assembly.hpp"
+#include "solvers/cholmod_factor.hpp"
+#include "solvers/dense_system.hpp"
+#include "solvers/modal_solver.hpp"
+#include "solvers/sparse_system.hpp"
+#include "solvers/static_solver.hpp"
+
+namespace trestle {
+
+namespace {
+
+class VectorResponse final : public ResponseView {
+ public:
+  explicit VectorResponse(const DynamicState& s) : s_(s) {}
+  double displacement(int eq) const override { return s_.u[eq]; }
+  double velocity(int eq) const override { return s_.v[eq]; }
+  double acceleration(int eq) const override { return s_.a[eq]; }
+
+ private:
+  const DynamicState& s_;
+};
+
+class ModalResponse final : public ResponseView {
+ public:
+  ModalResponse(const Eigen::MatrixXd& shapes, const DynamicState& q) : phi_(shapes), q_(q) {}
+  double displacement(int eq) const override { return phi_.row(eq).dot(q_.u); }
+  double velocity(int eq) const override { return phi_.row(eq).dot(q_.v); }
+  double acceleration(int eq) const override { return phi_.row(eq).dot(q_.a); }
+
+ private:
+  const Eigen::MatrixXd& phi_;
+  const DynamicState& q_;
+};
+
+void notify(std::span<StepObserver* const> observers, ResponseView& r, long step, double t, const SparseLoad& load) {
+  r.step = step;
+  r.t = t;
+  r.load = &load;
+  for (StepObserver* o : observers) o->observe(r);
+}
+
+void check_finite(const DynamicState& s, long step) {
+  if (!s.u.allFinite() || !s.v.allFinite() || !s.a.allFinite())
+    throw SolverError("the response became non-finite at step " + std::to_string(step) + ", t = " +
+                      std::to_string(s.t) + " s");
+}
+
+Eigen::VectorXd dense(const SparseLoad& l, Eigen::Index n) {
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(n);
+  l.scatter(f);
+  return f;
+}
+
+// Initial displacement and velocity of the free DOFs.
+std::pair<Eigen::VectorXd, Eigen::VectorXd> initial_state(const Model& model, const DofMap& map,
+                                                          const TransientSettings& s, const TransientLoads& loads,
+                                                          const Eigen::VectorXd& f0) {
+  const auto n = static_cast<Eigen::Index>(map.n_free());
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(n), v = Eigen::VectorXd::Zero(n);
+  if (s.initial.kind == InitialCondition::Kind::static_equilibrium) {
+    Eigen::VectorXd f = f0;
+    if (!s.initial.load_case.empty()) {
+      SparseLoad l;
+      loads.evaluate_case(s.initial.load_case, l);
+      f = dense(l, n);
+    }
+    CholmodFactor factor;
+    factor_stiffness(assemble(model, map, MatrixKind::stiffness), map, factor);
+    u = factor.solve(f);
+  }
+  for (auto [eq, value] : s.initial.displacement) u[eq] += value;
+  for (auto [eq, value] : s.initial.velocity) v[eq] += value;
+  return {u, v};
+}
+
+TransientStats run_direct(const Model& model, const DofMap& map, const TransientSettings& s,
+                          std::span<StepObserver* const> observers) {
+  SparseMatrix K = assemble(model, map, MatrixKind::stiffness);
+  SparseMatrix M = assemble(model, map, MatrixKind::mass);
+  SparseMatrix C = assemble(model, map, MatrixKind::damping);
+  if (s.rayleigh.any()) C = SparseMatrix(C + s.rayleigh.alpha * M + s.rayleigh.beta * K);
+  SparseSystem sys(std::move(K), std::move(M), std::move(C));
+  const TransientLoads loads(model, map, s.gravity);
+  const auto n = sys.size();
+
+  SparseLoad load;
+  std::vector<AttachedMass> masses;
+  loads.evaluate(s.t0, load);
+  Eigen::VectorXd f = dense(load, n);
+  const auto [u0, v0] = initial_state(model, map, s, loads, f);
+  if (loads.has_moving_masses()) {
+    loads.attached_masses(s.t0, masses);
+    sys.attach_masses(masses);
+  }
+  GeneralizedAlpha integrator(sys, s.dt, s.integrator);
+  integrator.initialize(s.t0, u0, v0, f);
+  VectorResponse view(integrator.state());
+  notify(observers, view, 0, s.t0, load);
+
+  for (long step = 1; step <= s.n_steps; ++step) {
+    const double t = s.t0 + static_cast<double>(step) * s.dt;
+    loads.evaluate(t, load);
+    f.setZero();
+    load.scatter(f);
+    if (loads.has_moving_masses()) {
+      loads.attached_masses(t, masses);
+      sys.attach_masses(masses);
+    }
+    check_finite(integrator.solve_step(f), step);
+    integrator.commit();
+    notify(observers, view, step, t, load);
+  }
+  TransientStats stats;
+  stats.steps = s.n_steps;
+  stats.factorizations = sys.factorizations();
+  return stats;
+}
+
+TransientStats run_modal(const Model& model, const DofMap& map, const TransientSettings& s,
+                         std::span<StepObserver* const> observers) {
+  const TransientLoads loads(model, map, s.gravity);
+  if (loads.has_moving_masses())
+    throw ModelError("moving masses change the mass matrix, which modal superposition cannot follow; use method=\"direct\"");
+  ModalOptions o;
+  o.n_modes = s.n_modes;
+  const ModalResult modes = solve_modal(model, map, o);
+  const Eigen::MatrixXd& phi = modes.shapes;
+  const Eigen::Index m = modes.n_modes();
+
+  // Modal damping: Rayleigh (or a given ratio) plus the diagonal of the element dashpots
+  // projected on the modes (their coupling between modes is neglected).
+  const SparseMatrix Cd = assemble(model, map, MatrixKind::damping);
+  Eigen::VectorXd omega(m), zeta(m);
+  for (Eigen::Index k = 0; k < m; ++k) {
+    omega[k] = std::sqrt(modes.omega_squared[k]);
+    zeta[k] = s.rayleigh.any() ? s.rayleigh.ratio(omega[k]) : 0.0;
+  }
+  for (auto [mode, ratio] : s.modal_damping)
+    if (mode < m) zeta[mode] = ratio;
+  if (Cd.nonZeros() > 0)
+    for (Eigen::Index k = 0; k < m; ++k) zeta[k] += phi.col(k).dot(Cd * phi.col(k)) / (2 * omega[k]);
+  DiagonalSystem sys(2 * zeta.cwiseProduct(omega), omega.cwiseProduct(omega));
+
+  SparseLoad load;
+  Eigen::VectorXd p = Eigen::VectorXd::Zero(m);
+  auto project = [&] {
+    p.setZero();
+    for (std::size_t k = 0; k < load.free_eq.size(); ++k) p += phi.row(load.free_eq[k]).transpose() * load.free_value[k];
+  };
+  loads.evaluate(s.t0, load);
+  project();
+  const Eigen::VectorXd f0 = dense(load, static_cast<Eigen::Index>(map.n_free()));
+  auto [u0, v0] = initial_state(model, map, s, loads, f0);
+  // Modal coordinates of the initial state: q = Phi' M u (Phi is mass-normalised).
+  const SparseMatrix M = assemble(model, map, MatrixKind::mass);
+  Eigen::VectorXd q0 = phi.transpose() * (M * u0), dq0 = phi.transpose() * (M * v0);
+  if (s.initial.kind == InitialCondition::Kind::static_equilibrium && s.initial.load_case.empty())
+    q0 = p.cwiseQuotient(omega.cwiseProduct(omega));  // modal static equilibrium: no start-up transient
+
+  GeneralizedAlpha integrator(sys, s.dt, s.integrator);
+  integrator.initialize(s.t0, q0, dq0, p);
+  ModalResponse view(phi, integrator.state());
+  notify(observers, view, 0, s.t0, load);
+  for (long step = 1; step <= s.n_steps; ++step) {
+    const double t = s.t0 + static_cast<double>(step) * s.dt;
+    loads.evaluate(t, load);
+    project();
+    check_finite(integrator.solve_step(p), step);
+    integrator.commit();
+    notify(observers, view, step, t, load);
+  }
+  TransientStats stats;
+  stats.steps = s.n_steps;
+  stats.n_modes = static_cast<int>(m);
+  for (Eigen::Index k = 0; k < m; ++k) {
+    stats.modal_frequencies_hz.push_back(modes.frequency_hz(k));
+    stats.modal_damping_ratios.push_back(zeta[k]);
+  }
+  return stats;
+}
+
+}  // namespace
+
+TransientStats run_transient(const Model& model, const DofMap& map, const TransientSettings& s,
+                             std::span<StepObserver* const> observers) {
+  if (!(s.dt > 0)) throw ModelError("the time step must be positive");
+  if (s.n_steps < 1) throw ModelError("a transient analysis needs at least one step");
+  const auto start = std::chrono::steady_clock::now();
+  TransientStats stats = s.method == TransientMethod::direct ? run_direct(model, map, s, observers)
+                                                             : run_modal(model, map, s, observers);
+  stats.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return stats;
+}
+
+}  // namespace trestle

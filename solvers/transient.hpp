@@ -1,0 +1,74 @@
+#pragma once
+// Transient analysis of an FE model under its time-dependent loads, by direct integration of
+// the full system (effective matrix factored once) or by modal superposition (each modal
+// equation integrated with the same scheme, the response recovered only where observed).
+
+#include <Eigen/Core>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/dof_map.hpp"
+#include "core/model.hpp"
+#include "core/transient_loads.hpp"
+#include "solvers/generalized_alpha.hpp"
+#include "solvers/rayleigh.hpp"
+
+namespace trestle {
+
+enum class TransientMethod { direct, modal };
+
+struct InitialCondition {
+  enum class Kind { rest, static_equilibrium } kind = Kind::rest;
+  // For static_equilibrium: the load case whose reference loads are applied; empty means all
+  // loads as they are at the start time.
+  std::string load_case;
+  // Given initial displacements and velocities, by equation (added to the above).
+  std::vector<std::pair<int, double>> displacement, velocity;
+};
+
+struct TransientSettings {
+  double dt = 0;
+  long n_steps = 0;
+  double t0 = 0;
+  IntegratorParameters integrator = IntegratorParameters::newmark();
+  TransientMethod method = TransientMethod::direct;
+  int n_modes = 20;  // modal method
+  RayleighDamping rayleigh;
+  std::vector<std::pair<int, double>> modal_damping;  // (0-based mode, ratio): replaces Rayleigh for that mode
+  InitialCondition initial;
+  double gravity = 9.81;  // m/s^2, for moving masses
+};
+
+// What an observer sees of a committed step. Values are by free-DOF equation number.
+class ResponseView {
+ public:
+  virtual ~ResponseView() = default;
+  virtual double displacement(int eq) const = 0;
+  virtual double velocity(int eq) const = 0;
+  virtual double acceleration(int eq) const = 0;
+  long step = 0;
+  double t = 0;
+  const SparseLoad* load = nullptr;  // the loads at t (free and fixed DOFs)
+};
+
+class StepObserver {
+ public:
+  virtual ~StepObserver() = default;
+  // Called for the initial state (step 0) and after every committed step.
+  virtual void observe(const ResponseView& response) = 0;
+};
+
+struct TransientStats {
+  long steps = 0;
+  double wall_seconds = 0;
+  int factorizations = 0;  // of the effective matrix (direct method)
+  int n_modes = 0;         // modal method
+  std::vector<double> modal_frequencies_hz, modal_damping_ratios;
+};
+
+// Throws SolverError naming the step and time when the response becomes non-finite.
+TransientStats run_transient(const Model& model, const DofMap& map, const TransientSettings& settings,
+                             std::span<StepObserver* const> observers);
+
+}  // namespace trestle

@@ -35,6 +35,48 @@ struct FrequencyReference {
   double value = 0;    // Hz
 };
 
+// <analysis><transient>, <rayleigh>, <modal_damping> as written; the program resolves them
+// (Rayleigh from mode numbers needs a modal solution).
+struct TransientDeckSettings {
+  bool given = false;
+  double dt = 0;
+  long n_steps = 0;
+  std::string integrator = "newmark";  // newmark, generalized_alpha
+  double beta = 0.25, gamma = 0.5, rho_inf = 1.0;
+  std::string method = "direct";  // direct, modal
+  int n_modes = 20;
+  bool static_correction = true;
+  std::string initial = "rest";  // rest, static
+  std::string initial_case;      // static: this load case only
+  struct NodeValue {
+    std::size_t node;
+    Dof dof;
+    double value;
+  };
+  std::vector<NodeValue> initial_displacement, initial_velocity;
+  SourceLocation where;
+};
+
+struct RayleighDeckSettings {
+  bool given = false;
+  double zeta = 0;
+  double f1 = 0, f2 = 0;  // Hz, or
+  int mode1 = 0, mode2 = 0;  // 1-based mode numbers, or
+  double alpha = 0, beta = 0;  // explicit coefficients
+  SourceLocation where;
+};
+
+struct RecorderSpec {
+  std::string type;  // node_history, reaction_history, element_forces
+  std::string name;
+  std::size_t node = 0;
+  std::vector<Dof> dofs;
+  std::string quantity = "displacement";  // displacement, velocity, acceleration
+  std::string element;
+  int every = 1;
+  SourceLocation where;
+};
+
 struct Deck {
   std::string path;
   std::string title;
@@ -42,6 +84,10 @@ struct Deck {
   ModalSettings modal;
   std::vector<DisplacementReference> displacement_refs;
   std::vector<FrequencyReference> frequency_refs;
+  TransientDeckSettings transient;
+  RayleighDeckSettings rayleigh;
+  std::vector<std::pair<int, double>> modal_damping;  // (1-based mode, ratio)
+  std::vector<RecorderSpec> recorders;
 };
 
 // Reads and validates a deck, building its model with the classes in `registries`. Throws

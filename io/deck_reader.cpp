@@ -4,6 +4,7 @@
 #include <pugixml.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <set>
@@ -20,6 +21,7 @@ namespace fs = std::filesystem;
 Schema model_schema();
 Schema analysis_schema();
 Schema references_schema();
+Schema recorders_schema();
 
 Schema root_schema() {
   Schema s("trestle", "The root element of a deck.");
@@ -28,6 +30,7 @@ Schema root_schema() {
   s.children.push_back({"model", std::make_shared<Schema>(model_schema()), 1, 1});
   s.children.push_back({"analysis", std::make_shared<Schema>(analysis_schema()), 0, 1});
   s.children.push_back({"references", std::make_shared<Schema>(references_schema()), 0, 1});
+  s.children.push_back({"recorders", std::make_shared<Schema>(recorders_schema()), 0, 1});
   return s;
 }
 
@@ -53,9 +56,80 @@ std::shared_ptr<Schema> modal_schema() {
   return s;
 }
 
+std::shared_ptr<Schema> node_value_schema(const char* name, const char* unit, const char* doc) {
+  auto s = std::make_shared<Schema>(name, doc);
+  s->add(ParamSpec::reference("node", ParamType::node_ref, "The node."));
+  s->add(ParamSpec::choice("dof", {"ux", "uy", "uz", "rx", "ry", "rz"}, "The DOF."));
+  s->add(ParamSpec::real("value", unit, "The value (per second for rotations: rad, rad/s)."));
+  return s;
+}
+
+std::shared_ptr<Schema> transient_schema() {
+  auto s = std::make_shared<Schema>("transient", "Settings of the transient analysis (trestle transient). Give duration or n_steps.");
+  s->add(ParamSpec::real("dt", "s", "Time step (constant).").positive());
+  s->add(ParamSpec::real("duration", "s", "Simulated time; n_steps = round(duration / dt).").optional().positive());
+  s->add(ParamSpec::integer("n_steps", "Number of steps.").optional().at_least(1));
+  s->add(ParamSpec::choice("integrator", {"newmark", "generalized_alpha"}, "Time integration scheme.").defaults_to("newmark"));
+  s->add(ParamSpec::real("beta", "1", "Newmark beta (default: average acceleration).").defaults_to("0.25").positive().at_most(0.5));
+  s->add(ParamSpec::real("gamma", "1", "Newmark gamma.").defaults_to("0.5").at_least(0.5).at_most(1));
+  s->add(ParamSpec::real("rho_inf", "1", "Generalized-alpha: spectral radius at infinite dt (1: no numerical dissipation).").defaults_to("1").non_negative().at_most(1));
+  s->add(ParamSpec::choice("method", {"direct", "modal"}, "direct: the full system; modal: superposition of n_modes modes.").defaults_to("direct"));
+  s->add(ParamSpec::integer("n_modes", "Modal method: number of modes.").defaults_to("20").at_least(1).at_most(10000));
+  s->add(ParamSpec::boolean("static_correction", "Modal method: add the truncated modes' quasi-static response to displacements (mode-acceleration method).").defaults_to("true"));
+  s->add(ParamSpec::choice("initial", {"rest", "static"}, "Initial state: at rest, or in static equilibrium under the loads at t = 0 (or initial_case).").defaults_to("rest"));
+  s->add(ParamSpec::text("initial_case", "initial=static: use only the nodal loads of this case (reference values).").optional());
+  s->children.push_back({"initial_displacement", node_value_schema("initial_displacement", "m", "An initial displacement of one DOF (added to the initial state)."), 0, -1});
+  s->children.push_back({"initial_velocity", node_value_schema("initial_velocity", "m/s", "An initial velocity of one DOF."), 0, -1});
+  return s;
+}
+
+std::shared_ptr<Schema> rayleigh_schema() {
+  auto s = std::make_shared<Schema>("rayleigh", "Rayleigh damping C = alpha M + beta K: a ratio zeta at two frequencies (f1, f2) or two modes (mode1, mode2), or explicit alpha and beta.");
+  s->add(ParamSpec::real("zeta", "1", "Damping ratio at the two frequencies.").optional().non_negative().below(1));
+  s->add(ParamSpec::real("f1", "Hz", "First frequency.").optional().positive());
+  s->add(ParamSpec::real("f2", "Hz", "Second frequency.").optional().positive());
+  s->add(ParamSpec::integer("mode1", "First mode number (1-based), from a modal solution.").optional().at_least(1));
+  s->add(ParamSpec::integer("mode2", "Second mode number.").optional().at_least(1));
+  s->add(ParamSpec::real("alpha", "1/s", "Mass-proportional coefficient.").optional().non_negative());
+  s->add(ParamSpec::real("beta", "s", "Stiffness-proportional coefficient.").optional().non_negative());
+  return s;
+}
+
+std::shared_ptr<Schema> modal_damping_schema() {
+  auto s = std::make_shared<Schema>("modal_damping", "Modal method: the damping ratio of one mode (replaces Rayleigh's for that mode).");
+  s->add(ParamSpec::integer("mode", "Mode number (1-based).").at_least(1));
+  s->add(ParamSpec::real("zeta", "1", "Damping ratio.").non_negative().below(1));
+  return s;
+}
+
 Schema analysis_schema() {
   Schema s("analysis", "Analysis settings.");
   s.children.push_back({"modal", modal_schema(), 0, 1});
+  s.children.push_back({"transient", transient_schema(), 0, 1});
+  s.children.push_back({"rayleigh", rayleigh_schema(), 0, 1});
+  s.children.push_back({"modal_damping", modal_damping_schema(), 0, -1});
+  return s;
+}
+
+std::shared_ptr<Schema> recorder_schema(const char* name, const char* doc, bool node, bool element) {
+  auto s = std::make_shared<Schema>(name, doc);
+  s->add(ParamSpec::text("name", "Name of the recorder: its CSV file is NAME.csv."));
+  if (node) {
+    s->add(ParamSpec::reference("node", ParamType::node_ref, "The node."));
+    s->add(ParamSpec::dof_list("dofs", "The DOFs to record."));
+  }
+  if (element) s->add(ParamSpec::text("element", "The element id."));
+  if (node && !element && std::string_view(name) == "node_history")
+    s->add(ParamSpec::choice("quantity", {"displacement", "velocity", "acceleration"}, "What to record.").defaults_to("displacement"));
+  s->add(ParamSpec::integer("every", "Record every k-th step (peaks use every step).").defaults_to("1").at_least(1));
+  return s;
+}
+
+Schema recorders_schema() {
+  Schema s("recorders", "Histories written by trestle transient, one CSV file each, and a summary of their peaks.");
+  s.children.push_back({"node_history", recorder_schema("node_history", "Displacement, velocity or acceleration of DOFs of a node.", true, false), 0, -1});
+  s.children.push_back({"reaction_history", recorder_schema("reaction_history", "Support reactions (K u + C v + M a - f on fixed DOFs) of a node.", true, false), 0, -1});
+  s.children.push_back({"element_forces", recorder_schema("element_forces", "Elastic end forces of an element in its local axes (N, Vy, Vz, T, My, Mz at each end for frame3d).", false, true), 0, -1});
   return s;
 }
 
@@ -280,6 +354,106 @@ void read_references(const ItemInput& refs, Deck& deck) {
   }
 }
 
+void read_node_values(const ItemInput& t, const char* tag, const Model& model,
+                      std::vector<TransientDeckSettings::NodeValue>& out) {
+  for (const ItemInput* c : t.children_named(tag)) {
+    const auto& p = c->params;
+    const Dof dof = *parse_dof(p.text("dof"));
+    if (!model.has_dof(dof)) throw InputError(p.where("dof"), "the model has no DOF " + p.text("dof"));
+    out.push_back({model.node_index(p.text("node"), p.where("node")), dof, p.real("value")});
+  }
+}
+
+void read_dynamics(const ItemInput& analysis, Deck& deck) {
+  for (const ItemInput* t : analysis.children_named("transient")) {
+    const auto& p = t->params;
+    auto& s = deck.transient;
+    s.given = true;
+    s.where = t->where;
+    s.dt = p.real("dt");
+    if (p.has("duration") == p.has("n_steps")) throw InputError(t->where, "<transient> needs duration or n_steps (one of them)");
+    const double steps = p.has("n_steps") ? static_cast<double>(p.integer("n_steps")) : std::round(p.real("duration") / s.dt);
+    if (steps < 1) throw InputError(p.where("duration"), "duration is shorter than one time step");
+    if (steps > 1e9) throw InputError(t->where, "the run would take " + std::to_string(steps) + " steps, more than the limit of 1e9");
+    s.n_steps = static_cast<long>(steps);
+    s.integrator = p.text("integrator");
+    s.beta = p.real("beta");
+    s.gamma = p.real("gamma");
+    s.rho_inf = p.real("rho_inf");
+    s.method = p.text("method");
+    s.n_modes = static_cast<int>(p.integer("n_modes"));
+    s.static_correction = p.boolean("static_correction");
+    s.initial = p.text("initial");
+    if (p.has("initial_case")) {
+      if (s.initial != "static") throw InputError(p.where("initial_case"), "initial_case needs initial=\"static\"");
+      s.initial_case = p.text("initial_case");
+      bool found = false;
+      for (const auto& l : deck.model->loads()) found = found || l.load_case == s.initial_case;
+      if (!found) throw InputError(p.where("initial_case"), "no nodal_load has case '" + s.initial_case + "'");
+    }
+    read_node_values(*t, "initial_displacement", *deck.model, s.initial_displacement);
+    read_node_values(*t, "initial_velocity", *deck.model, s.initial_velocity);
+  }
+  for (const ItemInput* r : analysis.children_named("rayleigh")) {
+    const auto& p = r->params;
+    auto& d = deck.rayleigh;
+    d.given = true;
+    d.where = r->where;
+    const bool by_freq = p.has("f1") || p.has("f2"), by_mode = p.has("mode1") || p.has("mode2"),
+               explicit_ = p.has("alpha") || p.has("beta");
+    if (by_freq + by_mode + explicit_ != 1)
+      throw InputError(r->where, "<rayleigh> needs one of: zeta with f1 and f2, zeta with mode1 and mode2, or alpha and/or beta");
+    if (explicit_) {
+      if (p.has("zeta")) throw InputError(p.where("zeta"), "<rayleigh> with alpha/beta takes no zeta");
+      d.alpha = p.real_or("alpha", 0.0);
+      d.beta = p.real_or("beta", 0.0);
+      continue;
+    }
+    if (!p.has("zeta")) throw InputError(r->where, "<rayleigh> needs zeta with its two frequencies or modes");
+    d.zeta = p.real("zeta");
+    if (by_freq) {
+      if (!p.has("f1") || !p.has("f2")) throw InputError(r->where, "<rayleigh> needs both f1 and f2");
+      d.f1 = p.real("f1");
+      d.f2 = p.real("f2");
+      if (d.f1 == d.f2) throw InputError(p.where("f2"), "<rayleigh> needs two different frequencies");
+    } else {
+      if (!p.has("mode1") || !p.has("mode2")) throw InputError(r->where, "<rayleigh> needs both mode1 and mode2");
+      d.mode1 = static_cast<int>(p.integer("mode1"));
+      d.mode2 = static_cast<int>(p.integer("mode2"));
+      if (d.mode1 == d.mode2) throw InputError(p.where("mode2"), "<rayleigh> needs two different modes");
+    }
+  }
+  for (const ItemInput* m : analysis.children_named("modal_damping"))
+    deck.modal_damping.emplace_back(static_cast<int>(m->params.integer("mode")), m->params.real("zeta"));
+}
+
+void read_recorders(const ItemInput& recorders, Deck& deck) {
+  std::set<std::string> names;
+  for (const ItemInput& c : recorders.children) {
+    const auto& p = c.params;
+    RecorderSpec r;
+    r.type = c.tag;
+    r.name = p.text("name");
+    r.where = c.where;
+    r.every = static_cast<int>(p.integer("every"));
+    if (!names.insert(r.name).second) throw InputError(p.where("name"), "duplicate recorder name '" + r.name + "'");
+    if (r.name.find_first_of("/\\") != std::string::npos)
+      throw InputError(p.where("name"), "a recorder name becomes a file name: no slashes");
+    if (p.has("node")) {
+      r.node = deck.model->node_index(p.text("node"), p.where("node"));
+      r.dofs = p.dofs("dofs");
+      for (Dof d : r.dofs)
+        if (!deck.model->has_dof(d)) throw InputError(p.where("dofs"), "the model has no DOF " + std::string(dof_name(d)));
+    }
+    if (p.has("quantity")) r.quantity = p.text("quantity");
+    if (p.has("element")) {
+      r.element = p.text("element");
+      deck.model->element(r.element, p.where("element"));  // must exist
+    }
+    deck.recorders.push_back(std::move(r));
+  }
+}
+
 Deck read(std::unique_ptr<SourceText> source, const Registries& registries) {
   XmlReader reader(registries);
   const std::string path = source->path();
@@ -299,6 +473,8 @@ Deck read(std::unique_ptr<SourceText> source, const Registries& registries) {
       deck.modal.method = m->params.text("method");
     }
   for (const ItemInput* r : top.children_named("references")) read_references(*r, deck);
+  for (const ItemInput* a : top.children_named("analysis")) read_dynamics(*a, deck);
+  for (const ItemInput* r : top.children_named("recorders")) read_recorders(*r, deck);
   return deck;
 }
 
@@ -313,8 +489,7 @@ Deck read_deck_text(const std::string& name, std::string text, const Registries&
 }
 
 std::vector<Schema> deck_structure_schemas() {
-  return {root_schema(), model_schema(), include_schema(), analysis_schema(), *modal_schema(),
-          references_schema(), *displacement_ref_schema(), *frequency_ref_schema()};
+  return {root_schema(), model_schema(), include_schema(), analysis_schema(), references_schema(), recorders_schema()};
 }
 
 }  // namespace trestle

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <map>
 
 #include "core/assembly.hpp"
 #include "solvers/cholmod_factor.hpp"
@@ -25,16 +26,41 @@ class VectorResponse final : public ResponseView {
   const DynamicState& s_;
 };
 
+// Physical response from modal coordinates, evaluated only at the DOFs observers ask for.
+// With a static correction (the mode-acceleration method), displacements add the quasi-static
+// response of the truncated modes: r_j' f, where r_j = K^-1 e_j - sum_i phi_i phi_i(j) / w_i^2
+// is DOF j's residual flexibility, computed once, on first use, from a factor of K.
 class ModalResponse final : public ResponseView {
  public:
-  ModalResponse(const Eigen::MatrixXd& shapes, const DynamicState& q) : phi_(shapes), q_(q) {}
-  double displacement(int eq) const override { return phi_.row(eq).dot(q_.u); }
+  ModalResponse(const Eigen::MatrixXd& shapes, const Eigen::VectorXd& omega, const DynamicState& q,
+                const CholmodFactor* stiffness)
+      : phi_(shapes), omega2_(omega.cwiseProduct(omega)), q_(q), K_(stiffness) {}
+  double displacement(int eq) const override {
+    double u = phi_.row(eq).dot(q_.u);
+    if (K_ && load) {
+      const Eigen::VectorXd& r = residual(eq);
+      for (std::size_t k = 0; k < load->free_eq.size(); ++k) u += r[load->free_eq[k]] * load->free_value[k];
+    }
+    return u;
+  }
   double velocity(int eq) const override { return phi_.row(eq).dot(q_.v); }
   double acceleration(int eq) const override { return phi_.row(eq).dot(q_.a); }
 
  private:
+  const Eigen::VectorXd& residual(int eq) const {
+    auto it = residual_.find(eq);
+    if (it != residual_.end()) return it->second;
+    Eigen::VectorXd e = Eigen::VectorXd::Zero(phi_.rows());
+    e[eq] = 1;
+    Eigen::VectorXd r = K_->solve(e);
+    r -= phi_ * phi_.row(eq).transpose().cwiseQuotient(omega2_);
+    return residual_.emplace(eq, std::move(r)).first->second;
+  }
   const Eigen::MatrixXd& phi_;
+  Eigen::VectorXd omega2_;
   const DynamicState& q_;
+  const CholmodFactor* K_;
+  mutable std::map<int, Eigen::VectorXd> residual_;
 };
 
 void notify(std::span<StepObserver* const> observers, ResponseView& r, long step, double t, const SparseLoad& load) {
@@ -164,7 +190,9 @@ TransientStats run_modal(const Model& model, const DofMap& map, const TransientS
 
   GeneralizedAlpha integrator(sys, s.dt, s.integrator);
   integrator.initialize(s.t0, q0, dq0, p);
-  ModalResponse view(phi, integrator.state());
+  CholmodFactor K_factor;
+  if (s.static_correction) factor_stiffness(assemble(model, map, MatrixKind::stiffness), map, K_factor);
+  ModalResponse view(phi, omega, integrator.state(), s.static_correction ? &K_factor : nullptr);
   notify(observers, view, 0, s.t0, load);
   for (long step = 1; step <= s.n_steps; ++step) {
     const double t = s.t0 + static_cast<double>(step) * s.dt;

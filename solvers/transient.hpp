@@ -34,6 +34,9 @@ struct TransientSettings {
   IntegratorParameters integrator = IntegratorParameters::newmark();
   TransientMethod method = TransientMethod::direct;
   int n_modes = 20;  // modal method
+  // Modal method: add the quasi-static response of the truncated modes to displacements
+  // (mode-acceleration method), at the observed DOFs only.
+  bool static_correction = true;
   RayleighDamping rayleigh;
   std::vector<std::pair<int, double>> modal_damping;  // (0-based mode, ratio): replaces Rayleigh for that mode
   InitialCondition initial;

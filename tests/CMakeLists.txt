@@ -18,6 +18,7 @@ trestle_test(test_deck_errors)
 trestle_test(test_solvers)
 trestle_test(test_examples)
 trestle_test(test_time_integration)
+trestle_test(test_moving_loads)
 
 # The committed deck reference must equal what the program generates.
 add_test(NAME "deck reference is current"

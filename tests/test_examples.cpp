@@ -7,6 +7,9 @@
 #include "core/dof_map.hpp"
 #include "solvers/modal_solver.hpp"
 #include "solvers/static_solver.hpp"
+#include "fryba.hpp"
+#include "io/recorders.hpp"
+#include "solvers/transient.hpp"
 #include "test_support.hpp"
 
 using namespace trestle;
@@ -62,4 +65,25 @@ TEST_CASE("examples/seed-lab/lab-plate: near beam theory, as the grillage tests 
   const double f_ss = std::pow(std::numbers::pi / span, 2) * std::sqrt(EI / (rho * W * t)) / (2 * std::numbers::pi);
   CHECK(r.frequency_hz(k) < f_ss);
   CHECK_THAT(r.frequency_hz(k), WithinRel(f_ss, 1e-2));
+}
+
+TEST_CASE("examples/moving-force: midspan deflection against Fryba's series while the force is on the beam") {
+  const Deck d = example("examples/moving-force/beam.xml");
+  const DofMap map(*d.model);
+  auto recorders = make_recorders(d, map, {});
+  TransientSettings s;
+  s.dt = d.transient.dt;
+  s.n_steps = d.transient.n_steps;
+  std::vector<StepObserver*> obs{recorders[0].get()};
+  run_transient(*d.model, map, s, obs);
+  const test::FrybaBeam beam{10.0, 2.0e11 * 0.1 * 0.2 * 0.2 * 0.2 / 12, 7850 * 0.02};
+  const double v = 45.776, P = 1.0e4;
+  CHECK_THAT(v / beam.critical_speed(), WithinRel(0.5, 1e-4));
+  double peak = 0, peak_exact = 0;
+  for (const auto& row : recorders[0]->rows()) {
+    if (row[0] > 10.0 / v) break;
+    peak = std::min(peak, row[1]);
+    peak_exact = std::min(peak_exact, -beam.deflection(P, v, 5.0, row[0]));
+  }
+  CHECK_THAT(peak, WithinRel(peak_exact, 2e-3));
 }

@@ -12,6 +12,7 @@
 #include "io/result_files.hpp"
 #include "io/schema_doc.hpp"
 #include "reports.hpp"
+#include "transient_command.hpp"
 
 namespace {
 
@@ -94,6 +95,10 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 10000));
   modal->add_option("--out", out_dir, "Directory for CSV results (frequencies, mode shapes)");
 
+  auto* transient = cli.add_subcommand("transient", "Time-history analysis: direct or modal, Newmark or generalized-alpha");
+  transient->add_option("DECK", deck, "Input deck (XML) with <analysis><transient>")->required();
+  transient->add_option("--out", out_dir, "Directory for the recorders' CSV files and peaks.csv");
+
   auto* schema = cli.add_subcommand("schema", "Print the deck reference generated from the parameter schemas (Markdown)");
   schema->add_option("--out", schema_out, "Write to this file instead of standard output");
 
@@ -103,6 +108,7 @@ int main(int argc, char** argv) {
     if (*check) return run_check(deck, reg);
     if (*stat) return run_static(deck, out_dir, reg);
     if (*modal) return run_modal(deck, n_modes, out_dir, reg);
+    if (*transient) return app::run_transient_command(deck, out_dir, reg);
     if (*schema) return run_schema(schema_out, reg);
   } catch (const InputError& e) {
     std::cerr << "trestle: input error: " << e.what() << "\n";

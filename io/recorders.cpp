@@ -1,0 +1,177 @@
+#include "io/recorders.hpp"
+
+#include "core/assembly.hpp"
+#include "io/csv_writer.hpp"
+
+namespace trestle {
+
+void Peak::update(double v, double t) {
+  if (v > max) max = v, t_max = t;
+  if (v < min) min = v, t_min = t;
+}
+
+HistoryRecorder::HistoryRecorder(std::string name, std::vector<Channel> channels, int every)
+    : name_(std::move(name)), channels_(std::move(channels)), every_(every), peaks_(channels_.size()) {}
+
+void HistoryRecorder::observe(const ResponseView& r) {
+  const bool keep = r.step % every_ == 0;
+  std::vector<double> row;
+  if (keep) row.push_back(r.t);
+  for (std::size_t k = 0; k < channels_.size(); ++k) {
+    const double v = channels_[k].value(r);
+    peaks_[k].update(v, r.t);
+    if (keep) row.push_back(v);
+  }
+  if (keep) rows_.push_back(std::move(row));
+}
+
+std::string HistoryRecorder::write_csv(const std::string& dir) const {
+  std::vector<std::string> header{"time_s"};
+  for (const auto& c : channels_) header.push_back(c.name + "_" + c.unit);
+  CsvWriter w(dir + "/" + name_ + ".csv", header);
+  for (const auto& row : rows_) {
+    for (double v : row) w.cell(v);
+    w.end_row();
+  }
+  return w.path();
+}
+
+namespace {
+
+std::string quantity_unit(const std::string& quantity, Dof d) {
+  const std::string base(dof_unit(d));
+  if (quantity == "velocity") return base + "/s";
+  if (quantity == "acceleration") return base + "/s^2";
+  return base;
+}
+
+std::vector<HistoryRecorder::Channel> node_channels(const RecorderSpec& r, const Model& model, const DofMap& map) {
+  std::vector<HistoryRecorder::Channel> out;
+  for (Dof d : r.dofs) {
+    const int eq = map.equation(r.node, d);
+    std::function<double(const ResponseView&)> f;
+    if (eq < 0)
+      f = [](const ResponseView&) { return 0.0; };  // a fixed DOF does not move
+    else if (r.quantity == "velocity")
+      f = [eq](const ResponseView& v) { return v.velocity(eq); };
+    else if (r.quantity == "acceleration")
+      f = [eq](const ResponseView& v) { return v.acceleration(eq); };
+    else
+      f = [eq](const ResponseView& v) { return v.displacement(eq); };
+    out.push_back({model.nodes()[r.node].id + "_" + std::string(dof_name(d)), quantity_unit(r.quantity, d), f});
+  }
+  return out;
+}
+
+// Reaction of one fixed DOF: its rows of K, C, M times u, v, a, less the load applied there.
+struct ReactionRow {
+  int fixed_index;
+  std::vector<int> eq;
+  std::vector<double> k, c, m;
+};
+
+std::vector<HistoryRecorder::Channel> reaction_channels(const RecorderSpec& r, const Model& model, const DofMap& map,
+                                                        const RayleighDamping& rayleigh) {
+  using RowMajor = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
+  const RowMajor K = assemble_fixed_free(model, map, MatrixKind::stiffness);
+  const RowMajor M = assemble_fixed_free(model, map, MatrixKind::mass);
+  RowMajor C = assemble_fixed_free(model, map, MatrixKind::damping);
+  if (rayleigh.any()) C = RowMajor(C + rayleigh.alpha * M + rayleigh.beta * K);
+  std::vector<HistoryRecorder::Channel> out;
+  for (Dof d : r.dofs) {
+    const int k = map.fixed_index(r.node, d);
+    if (k < 0)
+      throw InputError(r.where, "reaction_history '" + r.name + "': " + map.describe({r.node, d}) + " is not fixed");
+    auto row = std::make_shared<ReactionRow>();
+    row->fixed_index = k;
+    std::map<int, std::array<double, 3>> entries;
+    for (RowMajor::InnerIterator it(K, k); it; ++it) entries[it.col()][0] += it.value();
+    for (RowMajor::InnerIterator it(C, k); it; ++it) entries[it.col()][1] += it.value();
+    for (RowMajor::InnerIterator it(M, k); it; ++it) entries[it.col()][2] += it.value();
+    for (const auto& [eq, kcm] : entries) {
+      row->eq.push_back(eq);
+      row->k.push_back(kcm[0]);
+      row->c.push_back(kcm[1]);
+      row->m.push_back(kcm[2]);
+    }
+    auto f = [row](const ResponseView& v) {
+      double s = 0;
+      for (std::size_t i = 0; i < row->eq.size(); ++i)
+        s += row->k[i] * v.displacement(row->eq[i]) + row->c[i] * v.velocity(row->eq[i]) +
+             row->m[i] * v.acceleration(row->eq[i]);
+      if (v.load)
+        for (std::size_t i = 0; i < v.load->fixed_index.size(); ++i)
+          if (v.load->fixed_index[i] == row->fixed_index) s -= v.load->fixed_value[i];
+      return s;
+    };
+    out.push_back({model.nodes()[r.node].id + "_R" + std::string(dof_name(d)).substr(1),
+                   std::string(dof_force_unit(d)), f});
+  }
+  return out;
+}
+
+std::vector<HistoryRecorder::Channel> element_channels(const RecorderSpec& r, const Model& model, const DofMap& map) {
+  const Element& e = model.element(r.element, r.where);
+  struct Cache {
+    long step = -1;
+    double t = 0;
+    Eigen::VectorXd forces;
+  };
+  auto cache = std::make_shared<Cache>();
+  std::vector<int> eqs;
+  for (const DofRef& d : e.dofs()) eqs.push_back(map.equation(d.node, d.dof));
+  auto forces = [cache, eqs, &e](const ResponseView& v) -> const Eigen::VectorXd& {
+    if (cache->step != v.step || cache->t != v.t) {
+      Eigen::VectorXd u(static_cast<Eigen::Index>(eqs.size()));
+      for (std::size_t i = 0; i < eqs.size(); ++i) u[static_cast<Eigen::Index>(i)] = eqs[i] >= 0 ? v.displacement(eqs[i]) : 0.0;
+      cache->forces = e.local_end_forces(u);
+      cache->step = v.step;
+      cache->t = v.t;
+    }
+    return cache->forces;
+  };
+  static const std::vector<std::pair<const char*, const char*>> frame{{"N", "N"}, {"Vy", "N"}, {"Vz", "N"},
+                                                                      {"T", "N*m"}, {"My", "N*m"}, {"Mz", "N*m"}};
+  static const std::vector<std::pair<const char*, const char*>> beam2d{{"N", "N"}, {"V", "N"}, {"M", "N*m"}};
+  const auto& names = e.dofs().size() == 12 ? frame : e.dofs().size() == 6 && e.type() == "beam2d" ? beam2d
+                                                                                                    : frame;
+  std::vector<HistoryRecorder::Channel> out;
+  const std::size_t per_end = names.size();
+  if (e.dofs().size() != 2 * per_end)
+    throw InputError(r.where, "element_forces: " + std::string(e.type()) + " '" + e.id() + "' is not a beam");
+  for (std::size_t i = 0; i < e.dofs().size(); ++i) {
+    const auto& [label, unit] = names[i % per_end];
+    out.push_back({e.id() + "_" + label + std::to_string(i / per_end + 1), unit,
+                   [forces, i](const ResponseView& v) { return forces(v)[static_cast<Eigen::Index>(i)]; }});
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::unique_ptr<HistoryRecorder>> make_recorders(const Deck& deck, const DofMap& map,
+                                                            const RayleighDamping& rayleigh) {
+  std::vector<std::unique_ptr<HistoryRecorder>> out;
+  const Model& model = *deck.model;
+  for (const RecorderSpec& r : deck.recorders) {
+    std::vector<HistoryRecorder::Channel> channels;
+    if (r.type == "node_history") channels = node_channels(r, model, map);
+    else if (r.type == "reaction_history") channels = reaction_channels(r, model, map, rayleigh);
+    else channels = element_channels(r, model, map);
+    out.push_back(std::make_unique<HistoryRecorder>(r.name, std::move(channels), r.every));
+  }
+  return out;
+}
+
+std::string write_peaks_csv(const std::string& dir, const std::vector<std::unique_ptr<HistoryRecorder>>& recorders) {
+  CsvWriter w(dir + "/peaks.csv", {"recorder", "channel", "unit", "max", "t_max_s", "min", "t_min_s"});
+  for (const auto& r : recorders)
+    for (std::size_t k = 0; k < r->channels().size(); ++k) {
+      const Peak& p = r->peaks()[k];
+      w.cell(r->name()).cell(r->channels()[k].name).cell(r->channels()[k].unit).cell(p.max).cell(p.t_max).cell(p.min).cell(p.t_min);
+      w.end_row();
+    }
+  return w.path();
+}
+
+}  // namespace trestle

@@ -1,0 +1,57 @@
+#pragma once
+// Recorders: step observers that keep histories of chosen responses, track their peaks over
+// every step, and write one CSV file each (time plus one column per channel, units in the
+// header). Built from the deck's <recorders>.
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/dof_map.hpp"
+#include "io/deck.hpp"
+#include "solvers/rayleigh.hpp"
+#include "solvers/transient.hpp"
+
+namespace trestle {
+
+struct Peak {
+  double max = -std::numeric_limits<double>::infinity(), t_max = 0;
+  double min = std::numeric_limits<double>::infinity(), t_min = 0;
+  void update(double v, double t);
+};
+
+class HistoryRecorder final : public StepObserver {
+ public:
+  struct Channel {
+    std::string name;  // e.g. "mid_uz"
+    std::string unit;  // e.g. "m"
+    std::function<double(const ResponseView&)> value;
+  };
+  HistoryRecorder(std::string name, std::vector<Channel> channels, int every);
+
+  void observe(const ResponseView& r) override;
+  const std::string& name() const { return name_; }
+  const std::vector<Channel>& channels() const { return channels_; }
+  const std::vector<Peak>& peaks() const { return peaks_; }
+  // Recorded rows: time then one value per channel.
+  const std::vector<std::vector<double>>& rows() const { return rows_; }
+  // Writes DIR/NAME.csv; returns its path.
+  std::string write_csv(const std::string& dir) const;
+
+ private:
+  std::string name_;
+  std::vector<Channel> channels_;
+  int every_;
+  std::vector<Peak> peaks_;
+  std::vector<std::vector<double>> rows_;
+};
+
+// Builds the deck's recorders. `rayleigh` enters the damping part of reactions.
+std::vector<std::unique_ptr<HistoryRecorder>> make_recorders(const Deck& deck, const DofMap& map,
+                                                            const RayleighDamping& rayleigh);
+
+// Writes peaks.csv (one row per channel) and returns its path.
+std::string write_peaks_csv(const std::string& dir, const std::vector<std::unique_ptr<HistoryRecorder>>& recorders);
+
+}  // namespace trestle

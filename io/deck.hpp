@@ -59,6 +59,7 @@ struct TransientDeckSettings {
 
 struct RayleighDeckSettings {
   bool given = false;
+  enum class Kind { coefficients, frequencies, modes } kind = Kind::coefficients;
   double zeta = 0;
   double f1 = 0, f2 = 0;  // Hz, or
   int mode1 = 0, mode2 = 0;  // 1-based mode numbers, or

@@ -403,6 +403,9 @@ void read_dynamics(const ItemInput& analysis, Deck& deck) {
                explicit_ = p.has("alpha") || p.has("beta");
     if (by_freq + by_mode + explicit_ != 1)
       throw InputError(r->where, "<rayleigh> needs one of: zeta with f1 and f2, zeta with mode1 and mode2, or alpha and/or beta");
+    d.kind = explicit_ ? RayleighDeckSettings::Kind::coefficients
+             : by_freq ? RayleighDeckSettings::Kind::frequencies
+                       : RayleighDeckSettings::Kind::modes;
     if (explicit_) {
       if (p.has("zeta")) throw InputError(p.where("zeta"), "<rayleigh> with alpha/beta takes no zeta");
       d.alpha = p.real_or("alpha", 0.0);

@@ -19,6 +19,7 @@ trestle_test(test_solvers)
 trestle_test(test_examples)
 trestle_test(test_time_integration)
 trestle_test(test_moving_loads)
+trestle_test(test_transient_decks)
 
 # The committed deck reference must equal what the program generates.
 add_test(NAME "deck reference is current"

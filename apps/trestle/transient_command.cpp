@@ -6,13 +6,12 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <numbers>
 
 #include "core/dof_map.hpp"
 #include "io/deck.hpp"
 #include "io/recorders.hpp"
+#include "io/transient_setup.hpp"
 #include "reports.hpp"
-#include "solvers/modal_solver.hpp"
 #include "solvers/transient.hpp"
 
 namespace trestle::app {
@@ -48,48 +47,6 @@ class Progress final : public StepObserver {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
-RayleighDamping resolve_rayleigh(const Deck& deck, const DofMap& map) {
-  const auto& r = deck.rayleigh;
-  if (!r.given) return {};
-  if (r.alpha != 0 || r.beta != 0) return {r.alpha, r.beta};
-  if (r.f1 > 0) return RayleighDamping::from_ratio(r.zeta, 2 * std::numbers::pi * r.f1, 2 * std::numbers::pi * r.f2);
-  ModalOptions o;
-  o.n_modes = std::max(r.mode1, r.mode2);
-  const ModalResult modes = solve_modal(*deck.model, map, o);
-  return RayleighDamping::from_ratio(r.zeta, std::sqrt(modes.omega_squared[r.mode1 - 1]),
-                                     std::sqrt(modes.omega_squared[r.mode2 - 1]));
-}
-
-std::vector<std::pair<int, double>> equations(const std::vector<TransientDeckSettings::NodeValue>& values,
-                                              const DofMap& map, const SourceLocation& where) {
-  std::vector<std::pair<int, double>> out;
-  for (const auto& v : values) {
-    const int eq = map.equation(v.node, v.dof);
-    if (eq < 0) throw InputError(where, "an initial value is given on " + map.describe({v.node, v.dof}) + ", which is fixed");
-    out.emplace_back(eq, v.value);
-  }
-  return out;
-}
-
-TransientSettings settings_from(const Deck& deck, const DofMap& map, const RayleighDamping& rayleigh) {
-  const auto& d = deck.transient;
-  TransientSettings s;
-  s.dt = d.dt;
-  s.n_steps = d.n_steps;
-  s.integrator = d.integrator == "generalized_alpha" ? IntegratorParameters::generalized_alpha(d.rho_inf)
-                                                     : IntegratorParameters::newmark(d.beta, d.gamma);
-  s.method = d.method == "modal" ? TransientMethod::modal : TransientMethod::direct;
-  s.n_modes = d.n_modes;
-  s.static_correction = d.static_correction;
-  s.rayleigh = rayleigh;
-  for (auto [mode, zeta] : deck.modal_damping) s.modal_damping.emplace_back(mode - 1, zeta);
-  s.initial.kind = d.initial == "static" ? InitialCondition::Kind::static_equilibrium : InitialCondition::Kind::rest;
-  s.initial.load_case = d.initial_case;
-  s.initial.displacement = equations(d.initial_displacement, map, d.where);
-  s.initial.velocity = equations(d.initial_velocity, map, d.where);
-  return s;
-}
-
 }  // namespace
 
 int run_transient_command(const std::string& deck_path, const std::string& out_dir, const Registries& registries) {
@@ -99,7 +56,7 @@ int run_transient_command(const std::string& deck_path, const std::string& out_d
   const DofMap map(*deck.model);
   print_model_summary(std::cout, deck, map);
   const RayleighDamping rayleigh = resolve_rayleigh(deck, map);
-  const TransientSettings s = settings_from(deck, map, rayleigh);
+  const TransientSettings s = transient_settings(deck, map, rayleigh);
   auto recorders = make_recorders(deck, map, rayleigh);
   Progress progress(s.n_steps, s.t0 + s.dt * static_cast<double>(s.n_steps));
   std::vector<StepObserver*> observers;

@@ -31,6 +31,7 @@ add_subdirectory(core)
 add_subdirectory(elements)
 add_subdirectory(solvers)
 add_subdirectory(io)
+add_subdirectory(plugins)
 add_subdirectory(apps)
 add_subdirectory(bench)
 

@@ -6,6 +6,7 @@
 #include <memory>
 #include <set>
 #include <span>
+#include <typeindex>
 #include <string>
 #include <vector>
 
@@ -106,6 +107,21 @@ class Model {
   std::size_t node_at(const Vec3& x, double tol = 1e-6) const;
   static constexpr std::size_t npos = static_cast<std::size_t>(-1);
 
+  // Data an extension (a plugin) keeps with the model: one object per type, created empty on
+  // first use and owned by the model. Lets a plugin's deck items store their own problem data
+  // without the kernel knowing its type.
+  template <class T>
+  T& extension() {
+    auto& slot = extensions_[std::type_index(typeid(T))];
+    if (!slot) slot = std::make_shared<T>();
+    return *static_cast<T*>(slot.get());
+  }
+  template <class T>
+  const T* find_extension() const {
+    auto it = extensions_.find(std::type_index(typeid(T)));
+    return it == extensions_.end() ? nullptr : static_cast<const T*>(it->second.get());
+  }
+
  private:
   int dimension_;
   std::vector<Node> nodes_;
@@ -119,6 +135,7 @@ class Model {
   std::map<std::string, std::shared_ptr<const TimeFunction>, std::less<>> functions_;
   std::map<std::string, DeckGrid, std::less<>> grids_;
   std::vector<std::shared_ptr<const MovingLoad>> moving_loads_;
+  std::map<std::type_index, std::shared_ptr<void>> extensions_;
 };
 
 }  // namespace trestle

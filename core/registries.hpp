@@ -29,6 +29,8 @@ struct ModelItemType {
 struct Registries {
   Registry<ElementType> elements{"element"};
   Registry<ModelItemType> model_items{"model item"};
+  // Items a plugin adds inside <analysis> (its settings, stored with Model::extension()).
+  Registry<ModelItemType> analysis_items{"analysis item"};
 };
 
 // Nodes, materials, sections, fixed DOFs and nodal loads.

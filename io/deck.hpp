@@ -100,6 +100,6 @@ Deck read_deck_text(const std::string& name, std::string text, const Registries&
 
 // Schemas of the deck's own structure (root, model, include, analysis, references), for the
 // generated reference.
-std::vector<Schema> deck_structure_schemas();
+std::vector<Schema> deck_structure_schemas(const Registries& registries);
 
 }  // namespace trestle

@@ -19,16 +19,16 @@ namespace {
 namespace fs = std::filesystem;
 
 Schema model_schema();
-Schema analysis_schema();
+Schema analysis_schema(const Registries* registries);
 Schema references_schema();
 Schema recorders_schema();
 
-Schema root_schema() {
+Schema root_schema(const Registries* registries) {
   Schema s("trestle", "The root element of a deck.");
   s.add(ParamSpec::integer("version", "Deck format version; this build reads 1.").at_least(1));
   s.add(ParamSpec::text("title", "A title printed with the results.").optional());
   s.children.push_back({"model", std::make_shared<Schema>(model_schema()), 1, 1});
-  s.children.push_back({"analysis", std::make_shared<Schema>(analysis_schema()), 0, 1});
+  s.children.push_back({"analysis", std::make_shared<Schema>(analysis_schema(registries)), 0, 1});
   s.children.push_back({"references", std::make_shared<Schema>(references_schema()), 0, 1});
   s.children.push_back({"recorders", std::make_shared<Schema>(recorders_schema()), 0, 1});
   return s;
@@ -102,8 +102,13 @@ std::shared_ptr<Schema> modal_damping_schema() {
   return s;
 }
 
-Schema analysis_schema() {
+// Built-in analysis settings, and those plugins register (analysis_items).
+Schema analysis_schema(const Registries* registries) {
   Schema s("analysis", "Analysis settings.");
+  if (registries)
+    registries->analysis_items.for_each([&](const std::string& name, const ModelItemType& t) {
+      s.children.push_back({name, std::make_shared<Schema>(t.schema), 0, 1});
+    });
   s.children.push_back({"modal", modal_schema(), 0, 1});
   s.children.push_back({"transient", transient_schema(), 0, 1});
   s.children.push_back({"rayleigh", rayleigh_schema(), 0, 1});
@@ -461,7 +466,7 @@ Deck read(std::unique_ptr<SourceText> source, const Registries& registries) {
   XmlReader reader(registries);
   const std::string path = source->path();
   pugi::xml_node root = reader.open(std::move(source), "trestle");
-  static const Schema root_s = root_schema();
+  const Schema root_s = root_schema(&registries);
   const ItemInput top = reader.item(root, reader.source_of(root), root_s);
 
   Deck deck;
@@ -476,7 +481,11 @@ Deck read(std::unique_ptr<SourceText> source, const Registries& registries) {
       deck.modal.method = m->params.text("method");
     }
   for (const ItemInput* r : top.children_named("references")) read_references(*r, deck);
-  for (const ItemInput* a : top.children_named("analysis")) read_dynamics(*a, deck);
+  for (const ItemInput* a : top.children_named("analysis")) {
+    read_dynamics(*a, deck);
+    for (const ItemInput& c : a->children)
+      if (const ModelItemType* t = registries.analysis_items.find(c.tag)) t->build(c, *deck.model);
+  }
   for (const ItemInput* r : top.children_named("recorders")) read_recorders(*r, deck);
   return deck;
 }
@@ -491,8 +500,9 @@ Deck read_deck_text(const std::string& name, std::string text, const Registries&
   return read(std::make_unique<SourceText>(name, std::move(text)), registries);
 }
 
-std::vector<Schema> deck_structure_schemas() {
-  return {root_schema(), model_schema(), include_schema(), analysis_schema(), references_schema(), recorders_schema()};
+std::vector<Schema> deck_structure_schemas(const Registries& registries) {
+  return {root_schema(&registries), model_schema(), include_schema(), analysis_schema(&registries), references_schema(),
+          recorders_schema()};
 }
 
 }  // namespace trestle

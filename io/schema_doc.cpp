@@ -59,7 +59,7 @@ std::string deck_reference_markdown(const Registries& r) {
     << "A node reference is a node id, or `@x,y,z` for the node at those coordinates (within 1e-6 m).\n\n"
     << "## Deck structure\n\n";
   std::set<std::string> written;
-  for (const Schema& s : deck_structure_schemas())
+  for (const Schema& s : deck_structure_schemas(r))
     if (!written.count(s.name)) write_schema(o, s, written);
   o << "## Model items\n\n";
   r.model_items.for_each([&](const std::string&, const ModelItemType& t) { write_schema(o, t.schema, written); });

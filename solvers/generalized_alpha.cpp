@@ -52,6 +52,12 @@ void GeneralizedAlpha::initialize(const DynamicState& s) {
 }
 
 const DynamicState& GeneralizedAlpha::solve_step(const Eigen::VectorXd& f_next) {
+  step_rhs(f_next);
+  sys_.solve_effective(rhs_, tmp_);
+  return finish_step(tmp_, f_next);
+}
+
+const Eigen::VectorXd& GeneralizedAlpha::step_rhs(const Eigen::VectorXd& f_next) {
   const double dt = dt_, b = p_.beta, g = p_.gamma, am = p_.alpha_m, af = p_.alpha_f;
   const DynamicState& s = state_;
   u_pred_ = s.u + dt * s.v + (dt * dt * (0.5 - b)) * s.a;
@@ -62,11 +68,16 @@ const DynamicState& GeneralizedAlpha::solve_step(const Eigen::VectorXd& f_next) 
   sys_.add_damping_times(tmp_, -1, rhs_);
   tmp_ = (1 - af) * u_pred_ + af * s.u;
   sys_.add_stiffness_times(tmp_, -1, rhs_);
-  sys_.solve_effective(rhs_, trial_.a);
-  trial_.u = u_pred_ + (b * dt * dt) * trial_.a;
-  trial_.v = v_pred_ + (g * dt) * trial_.a;
+  return rhs_;
+}
+
+const DynamicState& GeneralizedAlpha::finish_step(const Eigen::VectorXd& a_next, const Eigen::VectorXd& f_next) {
+  const double dt = dt_;
+  trial_.a = a_next;
+  trial_.u = u_pred_ + (p_.beta * dt * dt) * trial_.a;
+  trial_.v = v_pred_ + (p_.gamma * dt) * trial_.a;
   trial_.f = f_next;
-  trial_.t = s.t + dt;
+  trial_.t = state_.t + dt;
   return trial_;
 }
 

@@ -42,6 +42,16 @@ class GeneralizedAlpha {
   // Solves the step to t + dt for the load at t + dt without accepting it; may be called again
   // with another load (coupling iterations) before commit().
   const DynamicState& solve_step(const Eigen::VectorXd& f_next);
+
+  // The same step in two halves, for coupled solvers that add their own terms: the right-hand
+  // side of the effective system for the load f_next (predictors are then available), and the
+  // step's end state from the acceleration found and the load that actually acted.
+  const Eigen::VectorXd& step_rhs(const Eigen::VectorXd& f_next);
+  const DynamicState& finish_step(const Eigen::VectorXd& a_next, const Eigen::VectorXd& f_next);
+  const Eigen::VectorXd& predicted_u() const { return u_pred_; }
+  const Eigen::VectorXd& predicted_v() const { return v_pred_; }
+  // Weight of the step-end values in the balance: 1 - alpha_f (stiffness, damping, loads).
+  double load_weight() const { return 1 - p_.alpha_f; }
   void commit();
   // Refactors the effective matrix (after the system changed, e.g. attached masses).
   void refactor();

@@ -12,6 +12,8 @@
 #include "io/result_files.hpp"
 #include "io/schema_doc.hpp"
 #include "reports.hpp"
+#include "plugins/vbi/register_vbi.hpp"
+#include "run_command.hpp"
 #include "transient_command.hpp"
 
 namespace {
@@ -22,6 +24,7 @@ Registries builtin_registries() {
   Registries r;
   register_core_items(r);
   register_elements(r);
+  vbi::register_vbi(r);
   return r;
 }
 
@@ -99,6 +102,10 @@ int main(int argc, char** argv) {
   transient->add_option("DECK", deck, "Input deck (XML) with <analysis><transient>")->required();
   transient->add_option("--out", out_dir, "Directory for the recorders' CSV files and peaks.csv");
 
+  auto* run = cli.add_subcommand("run", "The main job: vehicles crossing the bridge (vehicle-bridge interaction)");
+  run->add_option("DECK", deck, "Input deck (XML) with <vehicle>s, <analysis><transient> and <vbi>")->required();
+  run->add_option("--out", out_dir, "Directory for histories (CSV), events.csv, summary.json and summary.md");
+
   auto* schema = cli.add_subcommand("schema", "Print the deck reference generated from the parameter schemas (Markdown)");
   schema->add_option("--out", schema_out, "Write to this file instead of standard output");
 
@@ -108,6 +115,7 @@ int main(int argc, char** argv) {
     if (*check) return run_check(deck, reg);
     if (*stat) return run_static(deck, out_dir, reg);
     if (*modal) return run_modal(deck, n_modes, out_dir, reg);
+    if (*run) return app::run_vbi_command(deck, out_dir, reg);
     if (*transient) return app::run_transient_command(deck, out_dir, reg);
     if (*schema) return run_schema(schema_out, reg);
   } catch (const InputError& e) {

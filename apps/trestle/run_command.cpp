@@ -1,0 +1,83 @@
+#include "run_command.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "core/dof_map.hpp"
+#include "io/deck.hpp"
+#include "io/recorders.hpp"
+#include "io/transient_setup.hpp"
+#include "plugins/vbi/vbi_results.hpp"
+#include "reports.hpp"
+
+namespace trestle::app {
+
+int run_vbi_command(const std::string& deck_path, const std::string& out_dir, const Registries& registries) {
+  const Deck deck = read_deck(deck_path, registries);
+  const auto* problem = deck.model->find_extension<vbi::VbiProblem>();
+  if (!problem || problem->vehicles.empty())
+    throw InputError({deck_path, 0, 0}, "the deck places no <vehicle> on the bridge: nothing to run");
+  if (!deck.transient.given)
+    throw InputError({deck_path, 0, 0}, "the deck has no <analysis><transient dt=... duration=.../> for the time step");
+  const DofMap map(*deck.model);
+  print_model_summary(std::cout, deck, map);
+  const RayleighDamping rayleigh = resolve_rayleigh(deck, map);
+  const TransientSettings settings = transient_settings(deck, map, rayleigh);
+
+  auto bridge_recorders = make_recorders(deck, map, rayleigh);
+  auto run_histories = vbi::make_run_histories(*problem);
+  std::vector<StepObserver*> bridge_obs;
+  for (auto& r : bridge_recorders) bridge_obs.push_back(r.get());
+  std::vector<vbi::VbiObserver*> vbi_obs;
+  for (auto& r : run_histories) vbi_obs.push_back(r.get());
+
+  vbi::CoupledRun run(*deck.model, map, *problem, settings);
+  vbi::RunSummary summary;
+  summary.deck = deck.title.empty() ? deck_path : deck.title;
+  summary.dt = settings.dt;
+  summary.coupling = problem->coupling.method == vbi::CouplingSettings::Method::monolithic ? "monolithic" : "iterative";
+  summary.stats = run.run(bridge_obs, vbi_obs);
+
+  // DAF of every recorded bridge displacement against the quasi-static crawl.
+  std::vector<int> eqs;
+  std::vector<std::pair<const HistoryRecorder*, std::size_t>> channels;
+  for (std::size_t i = 0; i < deck.recorders.size(); ++i) {
+    const RecorderSpec& r = deck.recorders[i];
+    if (r.type != "node_history" || r.quantity != "displacement") continue;
+    for (std::size_t k = 0; k < r.dofs.size(); ++k) {
+      eqs.push_back(map.equation(r.node, r.dofs[k]));
+      channels.emplace_back(bridge_recorders[i].get(), k);
+    }
+  }
+  const std::vector<double> statics = vbi::crawl_static_peaks(*deck.model, map, *problem, settings, eqs);
+  for (std::size_t i = 0; i < eqs.size(); ++i) {
+    const auto& [rec, k] = channels[i];
+    const Peak& p = rec->peaks()[k];
+    const double dynamic = statics[i] < 0 ? p.min : p.max;
+    summary.dafs.push_back({rec->name() + ":" + rec->channels()[k].name, dynamic, statics[i],
+                            statics[i] != 0 ? dynamic / statics[i] : 0.0});
+  }
+
+  std::vector<const HistoryRecorder*> histories;
+  for (auto& r : bridge_recorders) histories.push_back(r.get());
+  for (auto& r : run_histories) histories.push_back(&r->history());
+  const auto& st = summary.stats;
+  std::printf("\nVehicle-bridge run: %s coupling, dt = %g s, %ld steps to t = %g s\n", summary.coupling.c_str(),
+              settings.dt, st.steps, settings.dt * static_cast<double>(st.steps));
+  std::printf("  iterations per step: mean %.2f, max %d; steps not converged: %ld\n",
+              static_cast<double>(st.total_iterations) / static_cast<double>(std::max<long>(1, st.steps)),
+              st.max_iterations, st.unconverged_steps);
+  std::printf("  wall time %.3f s (%.1f us a step), bridge factored %d time(s), %ld bridge solves\n\n",
+              st.wall_seconds, 1e6 * st.wall_seconds / static_cast<double>(std::max<long>(1, st.steps)),
+              st.factorizations, st.bridge_solves);
+  std::cout << vbi::summary_markdown(summary, run, histories);
+  if (!out_dir.empty()) {
+    for (const HistoryRecorder* h : histories) std::cout << "  wrote " << h->write_csv(out_dir) << "\n";
+    std::cout << "  wrote " << vbi::write_events(out_dir, run) << "\n";
+    for (const auto& f : vbi::write_summary(out_dir, summary, run, histories)) std::cout << "  wrote " << f << "\n";
+  }
+  return 0;
+}
+
+}  // namespace trestle::app

@@ -1,0 +1,490 @@
+#include "plugins/vbi/coupled_solver.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "core/assembly.hpp"
+#include "solvers/cholmod_factor.hpp"
+#include "solvers/static_solver.hpp"
+
+namespace trestle::vbi {
+
+namespace {
+
+class BridgeView final : public ResponseView {
+ public:
+  explicit BridgeView(const DynamicState& s) : s_(s) {}
+  double displacement(int eq) const override { return s_.u[eq]; }
+  double velocity(int eq) const override { return s_.v[eq]; }
+  double acceleration(int eq) const override { return s_.a[eq]; }
+
+ private:
+  const DynamicState& s_;
+};
+
+double dot(const Contact& c, const Eigen::VectorXd& x) {
+  double s = 0;
+  for (std::size_t i = 0; i < c.eq.size(); ++i) s += c.n[i] * x[c.eq[i]];
+  return s;
+}
+
+}  // namespace
+
+// A vehicle with DOFs: its integrator, and the inverse of its effective matrix without tyres
+// (the tyres enter through the contact forces).
+struct CoupledRun::VehicleRun {
+  std::unique_ptr<DenseSystem> system;
+  std::unique_ptr<GeneralizedAlpha> integrator;
+  Eigen::MatrixXd A_inv;            // (cm M + cc C + ck K)^-1
+  std::vector<std::size_t> contacts;  // indices into contacts_
+  Eigen::VectorXd rhs, b;             // step right-hand side; A_inv (rhs - w E W)
+  DynamicState empty;
+};
+
+CoupledRun::CoupledRun(const Model& model, const DofMap& map, const VbiProblem& problem, const TransientSettings& s)
+    : model_(model), map_(map), problem_(problem), settings_(s), coupling_(problem.coupling),
+      other_loads_(model, map, CouplingSettings::gravity) {
+  if (other_loads_.has_moving_masses())
+    throw ModelError("moving masses of <moving_load> cannot be combined with vehicles; use a moving_mass vehicle type");
+  SparseMatrix K = assemble(model, map, MatrixKind::stiffness), M = assemble(model, map, MatrixKind::mass);
+  SparseMatrix C = assemble(model, map, MatrixKind::damping);
+  if (s.rayleigh.any()) C = SparseMatrix(C + s.rayleigh.alpha * M + s.rayleigh.beta * K);
+  bridge_ = std::make_unique<SparseSystem>(std::move(K), std::move(M), std::move(C));
+  bridge_int_ = std::make_unique<GeneralizedAlpha>(*bridge_, s.dt, s.integrator);
+  const auto n = static_cast<std::size_t>(map.n_free());
+  influence_limit_ = std::max<std::size_t>(64, static_cast<std::size_t>(3e7) / std::max<std::size_t>(1, n));
+
+  const auto& p = s.integrator;
+  const double w = 1 - p.alpha_f, cm = 1 - p.alpha_m, cc = w * p.gamma * s.dt, ck = w * p.beta * s.dt * s.dt;
+  for (std::size_t v = 0; v < problem.vehicles.size(); ++v) {
+    const VehicleModel& vm = *problem.vehicles[v].model;
+    auto run = std::make_unique<VehicleRun>();
+    if (vm.n_dofs() > 0) {
+      run->system = std::make_unique<DenseSystem>(vm.M(), vm.C(), vm.K());
+      run->integrator = std::make_unique<GeneralizedAlpha>(*run->system, s.dt, s.integrator);
+      run->A_inv = (cm * vm.M() + cc * vm.C() + ck * vm.K()).inverse();
+    }
+    for (std::size_t k = 0; k < vm.n_wheels(); ++k) {
+      Contact c;
+      c.vehicle = v;
+      c.wheel = k;
+      c.kind = vm.contact();
+      c.W = vm.static_load(k);
+      c.kt = vm.spec().wheels[k].tyre_k;
+      c.ct = vm.spec().wheels[k].tyre_c;
+      c.mass = vm.spec().wheels[k].mass;
+      c.dof = vm.wheel_dof(k);
+      run->contacts.push_back(contacts_.size());
+      contacts_.push_back(std::move(c));
+    }
+    vehicles_.push_back(std::move(run));
+  }
+  aitken_prev_residual_.assign(contacts_.size(), 0.0);
+}
+
+CoupledRun::~CoupledRun() = default;
+
+const DynamicState& CoupledRun::vehicle_state(std::size_t v) const {
+  const auto& run = *vehicles_[v];
+  return run.integrator ? run.integrator->state() : run.empty;
+}
+
+void CoupledRun::update_kinematics(double t) {
+  DeckPoint point;
+  for (Contact& c : contacts_) {
+    const VehiclePlacement& v = problem_.vehicles[c.vehicle];
+    c.position = v.wheel_position(c.wheel, t);
+    const RoadProfile& road = v.track[c.wheel] == 0 ? *v.road->left : *v.road->right;
+    c.road = road.elevation(c.position);
+    c.road_rate = road.slope(c.position) * v.wheel_rate(t);
+    v.wheel_lanes[c.wheel]->locate(c.position, point);
+    c.on_deck = point.on_deck();
+    c.eq.clear();
+    c.n.clear();
+    for (const auto& part : point.parts) {
+      const Eigen::MatrixXd N = part.element->interpolation(part.xi);
+      const auto& dofs = part.element->dofs();
+      for (std::size_t i = 0; i < dofs.size(); ++i) {
+        const int eq = map_.equation(dofs[i].node, dofs[i].dof);
+        const double value = N(2, static_cast<Eigen::Index>(i)) * part.weight;
+        if (eq >= 0 && value != 0) {
+          c.eq.push_back(eq);
+          c.n.push_back(value);
+        }
+      }
+    }
+  }
+}
+
+// P = P_hat + s (y - a_w) is each contact force as a function of the step-end accelerations of
+// the deck point (y) and of the wheel mass (a_w), from the integrators' predictors.
+void CoupledRun::contact_predictions(std::vector<double>& P_hat, std::vector<double>& s) const {
+  const auto& p = settings_.integrator;
+  const double b = p.beta * settings_.dt * settings_.dt, g = p.gamma * settings_.dt;
+  const Eigen::VectorXd& ub = bridge_int_->predicted_u();
+  const Eigen::VectorXd& vb = bridge_int_->predicted_v();
+  P_hat.resize(contacts_.size());
+  s.resize(contacts_.size());
+  for (std::size_t k = 0; k < contacts_.size(); ++k) {
+    const Contact& c = contacts_[k];
+    switch (c.kind) {
+      case ContactKind::force:
+        P_hat[k] = c.W, s[k] = 0;
+        break;
+      case ContactKind::rigid:
+        P_hat[k] = c.W, s[k] = c.on_deck ? c.mass : 0.0;
+        break;
+      case ContactKind::tyre: {
+        const auto& vi = *vehicles_[c.vehicle]->integrator;
+        const double zc = dot(c, ub) + c.road, vc = dot(c, vb) + c.road_rate;
+        P_hat[k] = c.W + c.kt * (zc - vi.predicted_u()[c.dof]) + c.ct * (vc - vi.predicted_v()[c.dof]);
+        s[k] = c.kt * b + c.ct * g;
+        break;
+      }
+    }
+  }
+}
+
+const Eigen::VectorXd& CoupledRun::influence(int eq) {
+  auto it = influence_.find(eq);
+  if (it != influence_.end()) return it->second;
+  if (influence_.size() >= influence_limit_) influence_.clear();  // wheels have moved on
+  Eigen::VectorXd e = Eigen::VectorXd::Zero(bridge_->size()), x;
+  e[eq] = 1;
+  bridge_->solve_effective(e, x);
+  ++stats_.bridge_solves;
+  return influence_.emplace(eq, std::move(x)).first->second;
+}
+
+void CoupledRun::deck_acceleration(const Eigen::VectorXd& a_b, std::vector<double>& y) const {
+  y.resize(contacts_.size());
+  for (std::size_t k = 0; k < contacts_.size(); ++k) y[k] = dot(contacts_[k], a_b);
+}
+
+void CoupledRun::contact_load(const std::vector<double>& P, Eigen::VectorXd& f) const {
+  for (std::size_t k = 0; k < contacts_.size(); ++k)
+    for (std::size_t i = 0; i < contacts_[k].eq.size(); ++i) f[contacts_[k].eq[i]] -= contacts_[k].n[i] * P[k];
+}
+
+void CoupledRun::vehicle_forces(std::size_t v, const std::vector<double>& P_hat, const std::vector<double>& s,
+                                const std::vector<double>& y, std::vector<double>& P) {
+  VehicleRun& run = *vehicles_[v];
+  const double w = 1 - settings_.integrator.alpha_f;
+  if (!run.integrator) {  // forces and rigid masses: explicit in y
+    for (std::size_t k : run.contacts) P[k] = P_hat[k] + s[k] * y[k];
+    return;
+  }
+  // P_k = P_hat_k + s_k (y_k - a_w,k), a_w = b + w A_inv E P: a small system, re-solved
+  // without the wheels that would pull on the deck.
+  const auto nw = static_cast<Eigen::Index>(run.contacts.size());
+  std::vector<bool> active(run.contacts.size());
+  for (std::size_t i = 0; i < run.contacts.size(); ++i) active[i] = true;
+  for (int pass = 0; pass <= nw; ++pass) {
+    Eigen::MatrixXd A = Eigen::MatrixXd::Identity(nw, nw);
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nw);
+    for (Eigen::Index i = 0; i < nw; ++i) {
+      if (!active[static_cast<std::size_t>(i)]) continue;
+      const std::size_t k = run.contacts[static_cast<std::size_t>(i)];
+      const Contact& c = contacts_[k];
+      rhs[i] = P_hat[k] + s[k] * (y[k] - run.b[c.dof]);
+      for (Eigen::Index j = 0; j < nw; ++j)
+        if (active[static_cast<std::size_t>(j)])
+          A(i, j) += s[k] * w * run.A_inv(c.dof, contacts_[run.contacts[static_cast<std::size_t>(j)]].dof);
+    }
+    const Eigen::VectorXd Pv = A.partialPivLu().solve(rhs);
+    bool changed = false;
+    for (Eigen::Index i = 0; i < nw; ++i) {
+      if (active[static_cast<std::size_t>(i)] && Pv[i] < 0) {
+        active[static_cast<std::size_t>(i)] = false;
+        changed = true;
+      }
+      P[run.contacts[static_cast<std::size_t>(i)]] = std::max(0.0, Pv[i]);
+    }
+    if (!changed) return;
+  }
+}
+
+void CoupledRun::solve_iterative(const Eigen::VectorXd& rhs_b, const std::vector<double>& P_hat,
+                                 const std::vector<double>& s) {
+  const double w = 1 - settings_.integrator.alpha_f, bdt2 = settings_.integrator.beta * settings_.dt * settings_.dt;
+  std::vector<double> y, P(contacts_.size()), P_new(contacts_.size()), residual(contacts_.size());
+  deck_acceleration(bridge_int_->state().a, y);  // first guess: the deck as it was
+  Eigen::VectorXd a_b, f, u_prev = bridge_int_->predicted_u() + bdt2 * bridge_int_->state().a;
+  double omega = coupling_.omega;
+  report_.converged = false;
+  for (int it = 1; it <= coupling_.max_iterations; ++it) {
+    for (std::size_t v = 0; v < vehicles_.size(); ++v) vehicle_forces(v, P_hat, s, y, P_new);
+    // Relax the contact forces (Aitken's factor from two successive residuals).
+    for (std::size_t k = 0; k < P.size(); ++k) residual[k] = P_new[k] - P[k];
+    if (it == 1 || coupling_.relaxation == CouplingSettings::Relaxation::none) {
+      P = P_new;
+    } else {
+      if (coupling_.relaxation == CouplingSettings::Relaxation::aitken && it > 2) {
+        double num = 0, den = 0;
+        for (std::size_t k = 0; k < P.size(); ++k) {
+          const double d = residual[k] - aitken_prev_residual_[k];
+          num += aitken_prev_residual_[k] * d;
+          den += d * d;
+        }
+        if (den > 0) omega = std::clamp(-omega * num / den, 0.05, 1.0);
+      }
+      for (std::size_t k = 0; k < P.size(); ++k) P[k] += omega * residual[k];
+    }
+    aitken_prev_residual_ = residual;
+    f = rhs_b;
+    for (std::size_t k = 0; k < contacts_.size(); ++k)
+      for (std::size_t i = 0; i < contacts_[k].eq.size(); ++i) f[contacts_[k].eq[i]] -= w * contacts_[k].n[i] * P[k];
+    bridge_->solve_effective(f, a_b);
+    ++stats_.bridge_solves;
+    const Eigen::VectorXd u = bridge_int_->predicted_u() + bdt2 * a_b;
+    const double scale = std::max(u.lpNorm<Eigen::Infinity>(), 1e-300);
+    report_.residual = (u - u_prev).lpNorm<Eigen::Infinity>() / scale;
+    report_.iterations = it;
+    u_prev = u;
+    deck_acceleration(a_b, y);
+    if (report_.residual <= coupling_.tolerance || contacts_.empty()) {
+      report_.converged = true;
+      break;
+    }
+  }
+  for (std::size_t k = 0; k < contacts_.size(); ++k) contacts_[k].force = P[k];
+  work_ = a_b;
+}
+
+void CoupledRun::solve_monolithic(const Eigen::VectorXd& x0, const std::vector<double>& P_hat,
+                                  const std::vector<double>& s) {
+  const double w = 1 - settings_.integrator.alpha_f;
+  const auto nc = static_cast<Eigen::Index>(contacts_.size());
+  // Deck-point responses: z_k = A_b^-1 N_k' from the cached unit-force responses.
+  std::vector<Eigen::VectorXd> z(contacts_.size());
+  for (std::size_t k = 0; k < contacts_.size(); ++k) {
+    const Contact& c = contacts_[k];
+    if (c.eq.empty() || s[k] == 0) continue;
+    z[k] = Eigen::VectorXd::Zero(bridge_->size());
+    for (std::size_t i = 0; i < c.eq.size(); ++i) z[k] += c.n[i] * influence(c.eq[i]);
+  }
+  std::vector<bool> active(contacts_.size(), true);
+  std::vector<double> y0(contacts_.size());
+  deck_acceleration(x0, y0);
+  Eigen::VectorXd P = Eigen::VectorXd::Zero(nc);
+  for (int pass = 0; pass <= nc + 1; ++pass) {
+    // Active rows: P_k + s_k w sum_l (G_kl + Ainv_kl) P_l = P_hat_k + s_k (y0_k - b_k); inactive: P_k = 0.
+    Eigen::MatrixXd A = Eigen::MatrixXd::Identity(nc, nc);
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nc);
+    for (Eigen::Index k = 0; k < nc; ++k) {
+      const auto ku = static_cast<std::size_t>(k);
+      if (!active[ku]) continue;
+      const Contact& c = contacts_[ku];
+      const VehicleRun& vr = *vehicles_[c.vehicle];
+      const double bk = c.dof >= 0 ? vr.b[c.dof] : 0.0;
+      rhs[k] = P_hat[ku] + s[ku] * (y0[ku] - bk);
+      if (s[ku] == 0) continue;
+      for (Eigen::Index l = 0; l < nc; ++l) {
+        const auto lu = static_cast<std::size_t>(l);
+        if (!active[lu]) continue;
+        double g = z[lu].size() ? dot(c, z[lu]) : 0.0;
+        const Contact& d = contacts_[lu];
+        if (d.vehicle == c.vehicle && c.dof >= 0 && d.dof >= 0) g += vr.A_inv(c.dof, d.dof);
+        A(k, l) += s[ku] * w * g;
+      }
+    }
+    P = A.partialPivLu().solve(rhs);
+    // Active set: wheels in tension leave; separated wheels whose deck would press on them land.
+    bool changed = false;
+    Eigen::VectorXd a_b = x0;
+    for (std::size_t l = 0; l < contacts_.size(); ++l)
+      if (z[l].size() && P[static_cast<Eigen::Index>(l)] != 0) a_b -= w * P[static_cast<Eigen::Index>(l)] * z[l];
+    std::vector<double> y;
+    deck_acceleration(a_b, y);
+    for (std::size_t k = 0; k < contacts_.size(); ++k) {
+      if (contacts_[k].kind != ContactKind::tyre) continue;
+      const Contact& c = contacts_[k];
+      const VehicleRun& vr = *vehicles_[c.vehicle];
+      double a_w = vr.b[c.dof];
+      for (std::size_t j : vr.contacts) a_w += w * vr.A_inv(c.dof, contacts_[j].dof) * P[static_cast<Eigen::Index>(j)];
+      const double trial = P_hat[k] + s[k] * (y[k] - a_w);
+      if (active[k] && trial < 0) active[k] = false, changed = true;
+      else if (!active[k] && trial > 0) active[k] = true, changed = true;
+    }
+    work_ = a_b;
+    if (!changed) break;
+  }
+  for (std::size_t k = 0; k < contacts_.size(); ++k) contacts_[k].force = std::max(0.0, P[static_cast<Eigen::Index>(k)]);
+  report_.iterations = 1;
+  report_.residual = 0;
+  report_.converged = true;
+}
+
+void CoupledRun::initialize() {
+  const auto n = bridge_->size();
+  update_kinematics(settings_.t0);
+  for (Contact& c : contacts_) c.force = c.W;
+  Eigen::VectorXd u_b = Eigen::VectorXd::Zero(n);
+  other_loads_.evaluate(settings_.t0, load_now_);
+  f_other_ = Eigen::VectorXd::Zero(n);
+  load_now_.scatter(f_other_);
+  std::vector<Eigen::VectorXd> u_v(vehicles_.size());
+  CholmodFactor K;
+  if (coupling_.initial_static) factor_stiffness(bridge_->K(), map_, K);
+  // Vehicles settle on the deck (and, for a static start, the deck deflects under them, which
+  // moves the wheels: a fixed point of a few rounds).
+  for (int round = 0; round < 200; ++round) {
+    double change = 0;
+    for (std::size_t v = 0; v < vehicles_.size(); ++v) {
+      const VehicleModel& vm = *problem_.vehicles[v].model;
+      if (vm.n_dofs() == 0) continue;
+      Eigen::VectorXd z(static_cast<Eigen::Index>(vm.n_wheels()));
+      for (std::size_t i = 0; i < vehicles_[v]->contacts.size(); ++i) {
+        const Contact& c = contacts_[vehicles_[v]->contacts[i]];
+        z[static_cast<Eigen::Index>(i)] = dot(c, u_b) + c.road;
+      }
+      u_v[v] = vm.settle(z);
+      for (std::size_t i = 0; i < vehicles_[v]->contacts.size(); ++i) {
+        Contact& c = contacts_[vehicles_[v]->contacts[i]];
+        c.force = c.W + c.kt * (z[static_cast<Eigen::Index>(i)] - u_v[v][c.dof]);
+      }
+    }
+    if (!coupling_.initial_static) break;
+    Eigen::VectorXd f = f_other_;
+    std::vector<double> P(contacts_.size());
+    for (std::size_t k = 0; k < contacts_.size(); ++k) P[k] = contacts_[k].force;
+    contact_load(P, f);
+    const Eigen::VectorXd u_new = K.solve(f);
+    change = (u_new - u_b).lpNorm<Eigen::Infinity>() / std::max(u_new.lpNorm<Eigen::Infinity>(), 1e-300);
+    u_b = u_new;
+    if (change < 1e-13) break;
+  }
+  std::vector<double> P(contacts_.size());
+  for (std::size_t k = 0; k < contacts_.size(); ++k) P[k] = contacts_[k].force;
+  Eigen::VectorXd f0 = f_other_;
+  contact_load(P, f0);
+  bridge_int_->initialize(settings_.t0, u_b, Eigen::VectorXd::Zero(n), f0);
+  for (std::size_t v = 0; v < vehicles_.size(); ++v) {
+    VehicleRun& run = *vehicles_[v];
+    if (!run.integrator) continue;
+    Eigen::VectorXd fv = Eigen::VectorXd::Zero(u_v[v].size());
+    for (std::size_t k : run.contacts) fv[contacts_[k].dof] += contacts_[k].force - contacts_[k].W;
+    run.integrator->initialize(settings_.t0, u_v[v], Eigen::VectorXd::Zero(u_v[v].size()), fv);
+  }
+  for (Contact& c : contacts_) c.in_contact = c.force > 0 || c.kind != ContactKind::tyre;
+}
+
+void CoupledRun::commit(long step, double t) {
+  const double w = 1 - settings_.integrator.alpha_f;
+  // Bridge: the load that acted, for the next step's alpha_f term and for reactions.
+  other_loads_.evaluate(t, load_now_);
+  Eigen::VectorXd f = f_other_;
+  std::vector<double> P(contacts_.size());
+  for (std::size_t k = 0; k < contacts_.size(); ++k) P[k] = contacts_[k].force;
+  contact_load(P, f);
+  DeckPoint point;
+  for (const Contact& c : contacts_) {  // contact forces on supported DOFs go straight to the supports
+    if (!c.on_deck) continue;
+    const VehiclePlacement& v = problem_.vehicles[c.vehicle];
+    v.wheel_lanes[c.wheel]->locate(c.position, point);
+    for (const auto& part : point.parts) {
+      const Eigen::MatrixXd N = part.element->interpolation(part.xi);
+      const auto& dofs = part.element->dofs();
+      for (std::size_t i = 0; i < dofs.size(); ++i) {
+        const double value = -N(2, static_cast<Eigen::Index>(i)) * part.weight * c.force;
+        if (value == 0) continue;
+        if (int eq = map_.equation(dofs[i].node, dofs[i].dof); eq >= 0) {
+          load_now_.free_eq.push_back(eq), load_now_.free_value.push_back(value);
+        } else {
+          load_now_.fixed_index.push_back(map_.fixed_index(dofs[i].node, dofs[i].dof));
+          load_now_.fixed_value.push_back(value);
+        }
+      }
+    }
+  }
+  const DynamicState& sb = bridge_int_->finish_step(work_, f);
+  if (!sb.u.allFinite())
+    throw SolverError("the bridge response became non-finite at step " + std::to_string(step) + ", t = " + std::to_string(t) + " s");
+  bridge_int_->commit();
+  for (std::size_t v = 0; v < vehicles_.size(); ++v) {
+    VehicleRun& run = *vehicles_[v];
+    if (!run.integrator) continue;
+    Eigen::VectorXd fv = Eigen::VectorXd::Zero(run.b.size());
+    for (std::size_t k : run.contacts) fv[contacts_[k].dof] += contacts_[k].force - contacts_[k].W;
+    // a_v = A_inv (rhs + w E (P - W)) = b + w A_inv E P, with b = A_inv (rhs - w E W).
+    Eigen::VectorXd EP = Eigen::VectorXd::Zero(run.b.size());
+    for (std::size_t k : run.contacts) EP[contacts_[k].dof] += contacts_[k].force;
+    run.integrator->finish_step(run.b + w * run.A_inv * EP, fv);
+    run.integrator->commit();
+  }
+  for (std::size_t k = 0; k < contacts_.size(); ++k) {
+    Contact& c = contacts_[k];
+    if (c.kind != ContactKind::tyre) continue;
+    const bool now = c.force > 0;
+    if (c.in_contact && !now) ++c.lift_offs, events_.push_back({t, k, true});
+    if (!c.in_contact && now) ++c.landings, events_.push_back({t, k, false});
+    c.in_contact = now;
+  }
+  f_other_.setZero();
+}
+
+CoupledStats CoupledRun::run(std::span<StepObserver* const> bridge_observers, std::span<VbiObserver* const> observers) {
+  const auto start = std::chrono::steady_clock::now();
+  if (settings_.method != TransientMethod::direct)
+    throw ModelError("vehicle-bridge coupling integrates the bridge directly: use method=\"direct\" in <transient>");
+  initialize();
+  BridgeView view(bridge_int_->state());
+  auto notify = [&](long step, double t) {
+    view.step = step;
+    view.t = t;
+    view.load = &load_now_;
+    for (StepObserver* o : bridge_observers) o->observe(view);
+    for (VbiObserver* o : observers) o->observe(*this);
+  };
+  report_ = {0, settings_.t0, 0, 0, true};
+  notify(0, settings_.t0);
+  std::vector<double> P_hat, s;
+  const auto n = bridge_->size();
+  Eigen::VectorXd rhs_b, x0;
+  for (long step = 1; step <= settings_.n_steps; ++step) {
+    const double t = settings_.t0 + static_cast<double>(step) * settings_.dt;
+    report_.step = step;
+    report_.t = t;
+    update_kinematics(t);
+    other_loads_.evaluate(t, load_now_);
+    f_other_ = Eigen::VectorXd::Zero(n);
+    load_now_.scatter(f_other_);
+    rhs_b = bridge_int_->step_rhs(f_other_);
+    for (auto& v : vehicles_) {
+      if (!v->integrator) continue;
+      v->rhs = v->integrator->step_rhs(Eigen::VectorXd::Zero(v->A_inv.rows()));
+      Eigen::VectorXd EW = Eigen::VectorXd::Zero(v->rhs.size());
+      for (std::size_t k : v->contacts) EW[contacts_[k].dof] += contacts_[k].W;
+      v->b = v->A_inv * (v->rhs - (1 - settings_.integrator.alpha_f) * EW);
+    }
+    contact_predictions(P_hat, s);
+    if (coupling_.method == CouplingSettings::Method::monolithic) {
+      bridge_->solve_effective(rhs_b, x0);
+      ++stats_.bridge_solves;
+      solve_monolithic(x0, P_hat, s);
+    } else {
+      solve_iterative(rhs_b, P_hat, s);
+    }
+    stats_.total_iterations += report_.iterations;
+    stats_.max_iterations = std::max(stats_.max_iterations, report_.iterations);
+    if (!report_.converged) {
+      ++stats_.unconverged_steps;
+      char msg[256];
+      std::snprintf(msg, sizeof msg,
+                    "coupling did not converge at step %ld, t = %.6g s: %d iterations, residual %.3g (tolerance %.3g)",
+                    step, t, report_.iterations, report_.residual, coupling_.tolerance);
+      if (coupling_.stop_on_failure) throw SolverError(msg);
+      if (stats_.unconverged_steps <= 10) std::fprintf(stderr, "trestle: warning: %s\n", msg);
+    }
+    commit(step, t);
+    // load_now_ now holds the loads that acted, contact forces included.
+    notify(step, t);
+  }
+  stats_.steps = settings_.n_steps;
+  stats_.factorizations = bridge_->factorizations();
+  stats_.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return stats_;
+}
+
+}  // namespace trestle::vbi

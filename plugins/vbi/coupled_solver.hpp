@@ -1,0 +1,138 @@
+#pragma once
+// Time stepping of vehicles and bridge together. Both subsystems use the same
+// generalized-alpha (Newmark) scheme; they meet at the wheel contacts, where the contact
+// force (compression positive) is
+//   tyre:  P = W + kt (z_c - z_w) + ct (dz_c/dt - dz_w/dt),   z_c = z_bridge + r (seed eqs 3, 4)
+//   rigid: P = m g + m d2z_c/dt2   (a moving mass following the deck; road acceleration neglected)
+//   force: P = W
+// and P = 0 when the formula gives tension: the wheel has left the deck (the seed's step 3).
+// The bridge carries -P at the contact point through its elements' shape functions; a wheel
+// mass carries P - W (its weight is balanced in the static equilibrium the DOFs start from).
+//
+// Iterative coupling (the seed's section 2.4): within a step, vehicles are solved against the
+// current guess of the deck motion, their contact forces load the bridge, the bridge is solved
+// (one pair of triangular solves with the factor made once), until the bridge displacement
+// changes by less than the tolerance. Monolithic coupling solves the same discrete equations
+// at once: the bridge's response to a unit force at each contact DOF is kept (solves made once
+// per DOF and reused while the wheels roll over it), so that a step costs one bridge solve
+// plus a small dense system in the contact forces; lift-off changes the set of equations and
+// is iterated on. At convergence the two give the same result.
+
+#include <span>
+#include <vector>
+
+#include "core/dof_map.hpp"
+#include "core/model.hpp"
+#include "core/transient_loads.hpp"
+#include "plugins/vbi/vbi_problem.hpp"
+#include "solvers/dense_system.hpp"
+#include "solvers/generalized_alpha.hpp"
+#include "solvers/sparse_system.hpp"
+#include "solvers/transient.hpp"
+
+namespace trestle::vbi {
+
+// One wheel of one vehicle, at the current step.
+struct Contact {
+  std::size_t vehicle = 0, wheel = 0;
+  ContactKind kind = ContactKind::tyre;
+  double W = 0;            // static load, N
+  double kt = 0, ct = 0;   // tyre
+  double mass = 0;         // rigid contact
+  int dof = -1;            // the wheel mass's DOF in its vehicle
+  double position = 0;     // along its lane, m
+  double road = 0, road_rate = 0;  // elevation and its time derivative under the wheel
+  bool on_deck = false;
+  std::vector<int> eq;     // bridge equations the deck point moves with ...
+  std::vector<double> n;   // ... and its vertical displacement per unit of each
+  double force = 0;        // P, N
+  bool in_contact = true;
+  long lift_offs = 0, landings = 0;
+};
+
+struct StepReport {
+  long step = 0;
+  double t = 0;
+  int iterations = 0;
+  double residual = 0;
+  bool converged = true;
+};
+
+struct ContactEvent {
+  double t;
+  std::size_t contact;
+  bool lift_off;  // false: landing
+};
+
+class CoupledRun;
+
+class VbiObserver {
+ public:
+  virtual ~VbiObserver() = default;
+  // After the initial state (step 0) and every committed step.
+  virtual void observe(const CoupledRun& run) = 0;
+};
+
+struct CoupledStats {
+  long steps = 0;
+  long total_iterations = 0;
+  int max_iterations = 0;
+  long unconverged_steps = 0;
+  double wall_seconds = 0;
+  int factorizations = 0;  // of the bridge's effective matrix
+  long bridge_solves = 0;
+};
+
+class CoupledRun {
+ public:
+  // `bridge` gives dt, steps, integrator and Rayleigh damping (its method must be direct).
+  CoupledRun(const Model& model, const DofMap& map, const VbiProblem& problem, const TransientSettings& bridge);
+  ~CoupledRun();
+
+  CoupledStats run(std::span<StepObserver* const> bridge_observers, std::span<VbiObserver* const> observers);
+
+  const std::vector<Contact>& contacts() const { return contacts_; }
+  const VbiProblem& problem() const { return problem_; }
+  const DynamicState& bridge_state() const { return bridge_int_->state(); }
+  // Vehicle v's state over its DOFs (empty for vehicles without DOFs).
+  const DynamicState& vehicle_state(std::size_t v) const;
+  const StepReport& report() const { return report_; }
+  const std::vector<ContactEvent>& events() const { return events_; }
+  double time() const { return report_.t; }
+
+ private:
+  struct VehicleRun;
+  void update_kinematics(double t);
+  void contact_predictions(std::vector<double>& P_hat, std::vector<double>& s) const;
+  void solve_monolithic(const Eigen::VectorXd& x0, const std::vector<double>& P_hat, const std::vector<double>& s);
+  void solve_iterative(const Eigen::VectorXd& rhs_b, const std::vector<double>& P_hat, const std::vector<double>& s);
+  // Contact forces of vehicle v's wheels for bridge contact accelerations y (active-set on lift-off).
+  void vehicle_forces(std::size_t v, const std::vector<double>& P_hat, const std::vector<double>& s,
+                      const std::vector<double>& y, std::vector<double>& P);
+  void deck_acceleration(const Eigen::VectorXd& a_b, std::vector<double>& y) const;
+  const Eigen::VectorXd& influence(int eq);  // A_b^-1 e_eq, cached
+  void contact_load(const std::vector<double>& P, Eigen::VectorXd& f) const;  // -sum N' P
+  void initialize();
+  void commit(long step, double t);
+
+  const Model& model_;
+  const DofMap& map_;
+  const VbiProblem& problem_;
+  TransientSettings settings_;
+  CouplingSettings coupling_;
+  std::unique_ptr<SparseSystem> bridge_;
+  std::unique_ptr<GeneralizedAlpha> bridge_int_;
+  std::vector<std::unique_ptr<VehicleRun>> vehicles_;
+  std::vector<Contact> contacts_;
+  TransientLoads other_loads_;
+  SparseLoad load_now_;
+  std::vector<ContactEvent> events_;
+  StepReport report_;
+  CoupledStats stats_;
+  std::map<int, Eigen::VectorXd> influence_;
+  std::size_t influence_limit_;
+  Eigen::VectorXd f_other_, work_;
+  std::vector<double> aitken_prev_residual_;
+};
+
+}  // namespace trestle::vbi

@@ -1,0 +1,370 @@
+// Deck items of the vehicle-bridge plugin: vehicle templates (the contents of vehicle files),
+// vehicles placed on lanes, road profiles, and the <vbi> coupling settings.
+#include <filesystem>
+
+#include "core/registries.hpp"
+#include "plugins/vbi/register_vbi.hpp"
+#include "plugins/vbi/vbi_problem.hpp"
+
+namespace trestle::vbi {
+
+namespace {
+
+VbiProblem& problem(Model& m) { return m.extension<VbiProblem>(); }
+
+ParamSpec id_param() { return ParamSpec::text("id", "Name of the vehicle type, used by <vehicle type=...>."); }
+
+// Suspension and tyre of one wheel (or axle); `whose` names it in the docs.
+void add_wheel_params(Schema& s, bool with_position_y) {
+  s.add(ParamSpec::real("x", "m", "Position ahead of the body's centre of mass (negative: behind)."));
+  if (with_position_y) s.add(ParamSpec::real("y", "m", "Position to the left of the centre of mass (negative: right).").defaults_to("0"));
+  s.add(ParamSpec::real("ks", "N/m", "Suspension stiffness.").positive());
+  s.add(ParamSpec::real("cs", "N*s/m", "Suspension damping.").defaults_to("0").non_negative());
+  s.add(ParamSpec::real("wheel_mass", "kg", "Unsprung mass.").positive());
+  s.add(ParamSpec::real("kt", "N/m", "Tyre stiffness.").positive());
+  s.add(ParamSpec::real("ct", "N*s/m", "Tyre damping.").defaults_to("0").non_negative());
+}
+
+WheelSpec wheel_from(const ParamValues& p, double share = 1.0) {
+  WheelSpec w;
+  w.x = p.real("x");
+  w.y = p.real_or("y", 0.0);
+  w.suspension_k = share * p.real("ks");
+  w.suspension_c = share * p.real("cs");
+  w.mass = share * p.real("wheel_mass");
+  w.tyre_k = share * p.real("kt");
+  w.tyre_c = share * p.real("ct");
+  return w;
+}
+
+void add_body_params(Schema& s, bool pitch, bool roll) {
+  s.add(id_param());
+  s.add(ParamSpec::real("body_mass", "kg", "Sprung (body) mass.").positive());
+  if (pitch) s.add(ParamSpec::real("pitch_inertia", "kg*m^2", "Body inertia about the transverse axis.").positive());
+  if (roll) s.add(ParamSpec::real("roll_inertia", "kg*m^2", "Body inertia about the longitudinal axis.").positive());
+}
+
+void add_type(Model& model, const ItemInput& in, VehicleSpec spec) {
+  auto& types = problem(model).vehicle_types;
+  if (types.count(spec.id)) throw InputError(in.where, "duplicate vehicle type id '" + spec.id + "'");
+  try {
+    types.emplace(spec.id, std::make_shared<VehicleModel>(spec, 9.81));
+  } catch (const std::invalid_argument& e) {
+    throw InputError(in.where, e.what());
+  }
+}
+
+VehicleSpec body_spec(const ItemInput& in, const char* name, bool pitch, bool roll) {
+  VehicleSpec v;
+  v.id = in.params.text("id");
+  v.template_name = name;
+  v.body_mass = in.params.real("body_mass");
+  v.pitch = pitch;
+  v.roll = roll;
+  if (pitch) v.pitch_inertia = in.params.real("pitch_inertia");
+  if (roll) v.roll_inertia = in.params.real("roll_inertia");
+  return v;
+}
+
+Schema quarter_car_schema() {
+  Schema s("quarter_car", "Vehicle type: a body mass on one suspended wheel (2 DOFs: body bounce, wheel hop).");
+  add_body_params(s, false, false);
+  s.add(ParamSpec::real("ks", "N/m", "Suspension stiffness.").positive());
+  s.add(ParamSpec::real("cs", "N*s/m", "Suspension damping.").defaults_to("0").non_negative());
+  s.add(ParamSpec::real("wheel_mass", "kg", "Unsprung mass.").positive());
+  s.add(ParamSpec::real("kt", "N/m", "Tyre stiffness.").positive());
+  s.add(ParamSpec::real("ct", "N*s/m", "Tyre damping.").defaults_to("0").non_negative());
+  return s;
+}
+
+void build_quarter_car(const ItemInput& in, Model& model) {
+  VehicleSpec v = body_spec(in, "quarter_car", false, false);
+  ParamValues p = in.params;
+  p.set("x", {0.0, in.where, false});
+  v.wheels.push_back(wheel_from(p));
+  add_type(model, in, std::move(v));
+}
+
+std::shared_ptr<Schema> axle_schema(bool track) {
+  auto s = std::make_shared<Schema>("axle", track ? "An axle: one wheel (track 0) or two at +-track/2; its springs, dashpots and wheel mass are the axle's totals, shared equally by its wheels."
+                                                  : "An axle (one wheel on the vehicle's centre line).");
+  add_wheel_params(*s, false);
+  if (track) s->add(ParamSpec::real("track", "m", "Distance between the axle's two wheels; 0: one wheel.").defaults_to("0").non_negative());
+  return s;
+}
+
+Schema half_car_schema() {
+  Schema s("half_car", "Vehicle type: a body with bounce and pitch on two axles (4 DOFs).");
+  add_body_params(s, true, false);
+  s.children.push_back({"axle", axle_schema(false), 2, 2});
+  return s;
+}
+
+void build_half_car(const ItemInput& in, Model& model) {
+  VehicleSpec v = body_spec(in, "half_car", true, false);
+  for (const ItemInput* a : in.children_named("axle")) v.wheels.push_back(wheel_from(a->params));
+  add_type(model, in, std::move(v));
+}
+
+std::shared_ptr<Schema> wheel_schema() {
+  auto s = std::make_shared<Schema>("wheel", "A wheel with its suspension and tyre.");
+  add_wheel_params(*s, true);
+  return s;
+}
+
+Schema full_car_schema() {
+  Schema s("full_car",
+           "Vehicle type: a body with bounce, pitch and roll on four wheels (7 DOFs; with the four contact points, the "
+           "seed paper's 11).");
+  add_body_params(s, true, true);
+  s.children.push_back({"wheel", wheel_schema(), 4, 4});
+  return s;
+}
+
+void build_full_car(const ItemInput& in, Model& model) {
+  VehicleSpec v = body_spec(in, "full_car", true, true);
+  for (const ItemInput* w : in.children_named("wheel")) v.wheels.push_back(wheel_from(w->params));
+  add_type(model, in, std::move(v));
+}
+
+Schema truck_schema() {
+  Schema s("truck", "Vehicle type: a rigid body with bounce, pitch and roll on any number of axles of one or two wheels.");
+  add_body_params(s, true, true);
+  s.children.push_back({"axle", axle_schema(true), 2, -1});
+  return s;
+}
+
+void build_truck(const ItemInput& in, Model& model) {
+  VehicleSpec v = body_spec(in, "truck", true, true);
+  for (const ItemInput* a : in.children_named("axle")) {
+    const double track = a->params.real("track");
+    if (track == 0) {
+      v.wheels.push_back(wheel_from(a->params));
+      continue;
+    }
+    for (double side : {0.5, -0.5}) {
+      WheelSpec w = wheel_from(a->params, 0.5);
+      w.y = side * track;
+      v.wheels.push_back(w);
+    }
+  }
+  add_type(model, in, std::move(v));
+}
+
+std::shared_ptr<Schema> point_axle_schema(const char* what, const char* unit) {
+  auto s = std::make_shared<Schema>("axle", std::string("One ") + what + " at a fixed offset from the reference point.");
+  s->add(ParamSpec::real("x", "m", "Position ahead of the reference point (negative: behind).").defaults_to("0"));
+  s->add(ParamSpec::real("y", "m", "Position to the left of the reference point.").defaults_to("0"));
+  s->add(ParamSpec::real(std::string_view(what) == "force" ? "force" : "mass", unit,
+                         std::string_view(what) == "force" ? "Downward force." : "Mass (its weight presses on the deck).")
+             .positive());
+  return s;
+}
+
+Schema moving_force_schema() {
+  Schema s("moving_force", "Vehicle type: constant forces at fixed spacing (no DOFs, never leaves the deck).");
+  s.add(id_param());
+  s.children.push_back({"axle", point_axle_schema("force", "N"), 1, -1});
+  return s;
+}
+
+Schema moving_mass_schema() {
+  Schema s("moving_mass", "Vehicle type: masses that follow the deck (rigid contact, no tyre).");
+  s.add(id_param());
+  s.children.push_back({"axle", point_axle_schema("mass", "kg"), 1, -1});
+  return s;
+}
+
+void build_point_vehicle(const ItemInput& in, Model& model, ContactKind kind) {
+  VehicleSpec v;
+  v.id = in.params.text("id");
+  v.template_name = kind == ContactKind::force ? "moving_force" : "moving_mass";
+  v.contact = kind;
+  for (const ItemInput* a : in.children_named("axle")) {
+    WheelSpec w;
+    w.x = a->params.real("x");
+    w.y = a->params.real("y");
+    if (kind == ContactKind::force) w.force = a->params.real("force");
+    else w.mass = a->params.real("mass");
+    v.wheels.push_back(w);
+  }
+  add_type(model, in, std::move(v));
+}
+
+Schema road_schema() {
+  Schema s("road", "A road surface profile for vehicles (attribute road= of <vehicle>): smooth, ISO 8608 random, or measured.");
+  s.add(ParamSpec::text("id", "Name of the road."));
+  s.add(ParamSpec::choice("type", {"smooth", "iso8608", "csv"}, "smooth: r = 0; iso8608: random profile of a class; csv: a measured profile."));
+  s.add(ParamSpec::choice("class", {"A", "B", "C", "D", "E", "F", "G", "H"}, "iso8608: road class (geometric-mean Gd(n0) at n0 = 0.1 cycles/m, waviness 2).").defaults_to("A"));
+  s.add(ParamSpec::integer("seed", "iso8608: seed of the random phases (same seed, same profile on every machine).").defaults_to("1").at_least(0));
+  s.add(ParamSpec::real("n_min", "1/m", "iso8608: lowest spatial frequency, cycles/m.").defaults_to("0.01").positive());
+  s.add(ParamSpec::real("n_max", "1/m", "iso8608: highest spatial frequency, cycles/m.").defaults_to("10").positive());
+  s.add(ParamSpec::integer("n_harmonics", "iso8608: number of harmonics.").defaults_to("1000").at_least(1).at_most(1000000));
+  s.add(ParamSpec::real("contact_length", "m", "Tyre-patch smoothing: the profile averaged over this length (0: none).").defaults_to("0").non_negative());
+  s.add(ParamSpec::choice("tracks", {"identical", "independent", "coherent"}, "Left and right wheel tracks.").defaults_to("identical"));
+  s.add(ParamSpec::real("track_width", "m", "coherent: distance between the tracks.").defaults_to("0").non_negative());
+  s.add(ParamSpec::real("kappa", "1", "coherent: coherence exp(-kappa n track_width) between the tracks.").defaults_to("1").non_negative());
+  s.add(ParamSpec::text("file", "csv: path of the profile (columns x_m, r_m), relative to this file.").optional());
+  return s;
+}
+
+void build_road(const ItemInput& in, Model& model) {
+  const auto& p = in.params;
+  const std::string& type = p.text("type");
+  auto road = std::make_shared<TwoTrackProfile>();
+  try {
+    if (type == "smooth") {
+      road->left = road->right = smooth_road();
+    } else if (type == "csv") {
+      if (!p.has("file")) throw InputError(in.where, "a csv road needs file");
+      const auto path = std::filesystem::path(in.where.file).parent_path() / p.text("file");
+      road->left = road->right = read_profile_csv(path.string());
+    } else {
+      IsoRoughnessOptions o;
+      o.road_class = p.text("class")[0];
+      o.seed = static_cast<std::uint64_t>(p.integer("seed"));
+      o.n_min = p.real("n_min");
+      o.n_max = p.real("n_max");
+      if (!(o.n_max > o.n_min)) throw InputError(p.where("n_max"), "n_max must exceed n_min");
+      o.n_harmonics = static_cast<int>(p.integer("n_harmonics"));
+      o.contact_length = p.real("contact_length");
+      const std::string& t = p.text("tracks");
+      const auto c = t == "identical" ? TrackCorrelation::identical
+                     : t == "independent" ? TrackCorrelation::independent
+                                          : TrackCorrelation::coherent;
+      *road = iso_8608_profiles(o, c, p.real("track_width"), p.real("kappa"));
+    }
+  } catch (const std::runtime_error& e) {
+    if (dynamic_cast<const InputError*>(&e)) throw;
+    throw InputError(p.has("file") ? p.where("file") : in.where, e.what());
+  }
+  if (!problem(model).roads.emplace(p.text("id"), road).second)
+    throw InputError(p.where("id"), "duplicate road id '" + p.text("id") + "'");
+}
+
+std::shared_ptr<Schema> sensor_schema() {
+  auto s = std::make_shared<Schema>("sensor", "A point on the vehicle body whose vertical acceleration is recorded.");
+  s->add(ParamSpec::text("name", "Name of the channel."));
+  s->add(ParamSpec::real("x", "m", "Ahead of the centre of mass.").defaults_to("0"));
+  s->add(ParamSpec::real("y", "m", "Left of the centre of mass.").defaults_to("0"));
+  return s;
+}
+
+Schema vehicle_schema() {
+  Schema s("vehicle", "A vehicle of a given type travelling along a lane: a beam line (from, to) or a grillage lane (grillage, offset).");
+  s.add(ParamSpec::text("id", "Name of this vehicle."));
+  s.add(ParamSpec::text("type", "The vehicle type (a quarter_car, half_car, full_car, truck, moving_force or moving_mass id)."));
+  s.add(ParamSpec::reference("from", ParamType::node_ref, "Beam line: the node where the lane starts.").optional());
+  s.add(ParamSpec::reference("to", ParamType::node_ref, "Beam line: the node where the lane ends.").optional());
+  s.add(ParamSpec::text("grillage", "Grillage lane: the grillage's id.").optional());
+  s.add(ParamSpec::real("offset", "m", "Grillage lane: transverse position y of the vehicle's centre line.").defaults_to("0"));
+  s.add(ParamSpec::real("speed", "m/s", "Speed at t = 0.").non_negative());
+  s.add(ParamSpec::real("acceleration", "m/s^2", "Constant acceleration (negative: braking).").defaults_to("0"));
+  s.add(ParamSpec::real("start", "m", "Distance of the centre of mass along the lane at t = 0 (negative: on the approach road).").defaults_to("0"));
+  s.add(ParamSpec::choice("direction", {"forward", "backward"}, "forward: from the lane's start to its end; backward: the other way.").defaults_to("forward"));
+  s.add(ParamSpec::text("road", "The road profile (a <road> id); default smooth.").optional());
+  s.children.push_back({"sensor", sensor_schema(), 0, -1});
+  return s;
+}
+
+void build_vehicle(const ItemInput& in, Model& model) {
+  const auto& p = in.params;
+  VbiProblem& prob = problem(model);
+  VehiclePlacement v;
+  v.id = p.text("id");
+  v.where = in.where;
+  for (const auto& other : prob.vehicles)
+    if (other.id == v.id) throw InputError(p.where("id"), "duplicate vehicle id '" + v.id + "'");
+  auto type = prob.vehicle_types.find(p.text("type"));
+  if (type == prob.vehicle_types.end()) {
+    std::string names;
+    for (const auto& [n, t] : prob.vehicle_types) names += (names.empty() ? "" : ", ") + n;
+    throw InputError(p.where("type"), "no vehicle type '" + p.text("type") + "'; defined: " + (names.empty() ? "(none)" : names));
+  }
+  v.model = type->second;
+  v.speed = p.real("speed");
+  v.acceleration = p.real("acceleration");
+  v.start = p.real("start");
+  v.backward = p.text("direction") == "backward";
+  const bool beam = p.has("from") || p.has("to");
+  if (beam == p.has("grillage"))
+    throw InputError(in.where, "vehicle '" + v.id + "': give either from and to (a beam line) or grillage (a lane)");
+  const auto& wheels = v.model->spec().wheels;
+  if (beam) {
+    if (!p.has("from") || !p.has("to")) throw InputError(in.where, "vehicle '" + v.id + "': a beam line needs from and to");
+    auto lane = beam_line_lane(model, model.node_index(p.text("from"), p.where("from")),
+                               model.node_index(p.text("to"), p.where("to")), in.where);
+    v.wheel_lanes.assign(wheels.size(), lane);
+  } else {
+    const DeckGrid& grid = model.deck_grid(p.text("grillage"), p.where("grillage"));
+    for (const auto& w : wheels) {
+      const double y = p.real("offset") + (v.backward ? -w.y : w.y);
+      v.wheel_lanes.push_back(grillage_lane(model, grid, y, p.where("offset")));
+    }
+  }
+  for (const auto& w : wheels) v.track.push_back(w.y >= 0 ? 0 : 1);
+  if (p.has("road")) {
+    auto r = prob.roads.find(p.text("road"));
+    if (r == prob.roads.end()) throw InputError(p.where("road"), "no road with id '" + p.text("road") + "'");
+    v.road = r->second;
+  } else {
+    auto smooth = std::make_shared<TwoTrackProfile>();
+    smooth->left = smooth->right = smooth_road();
+    v.road = smooth;
+  }
+  for (const ItemInput* s : in.children_named("sensor"))
+    v.sensors.push_back({s->params.text("name"), s->params.real("x"), s->params.real("y")});
+  prob.vehicles.push_back(std::move(v));
+}
+
+Schema vbi_schema() {
+  Schema s("vbi", "Vehicle-bridge coupling (trestle run). Time step, duration and integrator come from <transient>; bridge damping from <rayleigh>.");
+  s.add(ParamSpec::choice("coupling", {"iterative", "monolithic"},
+                          "iterative: the seed paper's separation iteration on the contact forces; monolithic: vehicles and bridge solved together each step.")
+            .defaults_to("iterative"));
+  s.add(ParamSpec::real("tolerance", "1", "Iterative: relative change of the bridge displacement that ends the iteration.").defaults_to("1e-8").positive());
+  s.add(ParamSpec::integer("max_iterations", "Iterative: iterations allowed per step.").defaults_to("50").at_least(1));
+  s.add(ParamSpec::choice("relaxation", {"none", "fixed", "aitken"}, "Under-relaxation of the contact forces between iterations.").defaults_to("none"));
+  s.add(ParamSpec::real("omega", "1", "Fixed relaxation factor (Aitken: the first one).").defaults_to("1").positive().at_most(1));
+  s.add(ParamSpec::choice("on_failure", {"stop", "warn"}, "A step that does not converge stops the run, or warns and goes on.").defaults_to("stop"));
+  s.add(ParamSpec::choice("initial", {"rest", "static"}, "rest: the bridge at rest, vehicles settled on the road; static: vehicles and bridge in static equilibrium together (a parked vehicle).").defaults_to("rest"));
+  s.add(ParamSpec::integer("static_samples", "Vehicle positions of the quasi-static crawl that gives the DAF's static reference.").defaults_to("400").at_least(2).at_most(100000));
+  return s;
+}
+
+void build_vbi(const ItemInput& in, Model& model) {
+  const auto& p = in.params;
+  auto& c = problem(model).coupling;
+  problem(model).coupling_given = true;
+  c.method = p.text("coupling") == "monolithic" ? CouplingSettings::Method::monolithic : CouplingSettings::Method::iterative;
+  c.tolerance = p.real("tolerance");
+  c.max_iterations = static_cast<int>(p.integer("max_iterations"));
+  const std::string& r = p.text("relaxation");
+  c.relaxation = r == "fixed" ? CouplingSettings::Relaxation::fixed
+                 : r == "aitken" ? CouplingSettings::Relaxation::aitken
+                                 : CouplingSettings::Relaxation::none;
+  c.omega = p.real("omega");
+  c.stop_on_failure = p.text("on_failure") == "stop";
+  c.initial_static = p.text("initial") == "static";
+  c.static_samples = static_cast<int>(p.integer("static_samples"));
+}
+
+}  // namespace
+
+void register_vbi(Registries& r, const std::string& origin) {
+  r.model_items.add("quarter_car", {quarter_car_schema(), build_quarter_car}, origin);
+  r.model_items.add("half_car", {half_car_schema(), build_half_car}, origin);
+  r.model_items.add("full_car", {full_car_schema(), build_full_car}, origin);
+  r.model_items.add("truck", {truck_schema(), build_truck}, origin);
+  r.model_items.add("moving_force", {moving_force_schema(), [](const ItemInput& in, Model& m) {
+                      build_point_vehicle(in, m, ContactKind::force);
+                    }}, origin);
+  r.model_items.add("moving_mass", {moving_mass_schema(), [](const ItemInput& in, Model& m) {
+                      build_point_vehicle(in, m, ContactKind::rigid);
+                    }}, origin);
+  r.model_items.add("road", {road_schema(), build_road}, origin);
+  r.model_items.add("vehicle", {vehicle_schema(), build_vehicle}, origin);
+  r.analysis_items.add("vbi", {vbi_schema(), build_vbi}, origin);
+}
+
+}  // namespace trestle::vbi

@@ -1,0 +1,65 @@
+#pragma once
+// The vehicle-bridge problem a deck describes, kept with the model (Model::extension) by the
+// plugin's deck items: vehicle types, vehicles placed on lanes, road profiles, and the
+// coupling settings.
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/lane.hpp"
+#include "plugins/vbi/roughness.hpp"
+#include "plugins/vbi/vehicle.hpp"
+
+namespace trestle::vbi {
+
+struct VehicleSensor {
+  std::string name;
+  double x = 0, y = 0;  // body point, m from the centre of mass
+};
+
+struct VehiclePlacement {
+  std::string id;
+  std::shared_ptr<const VehicleModel> model;
+  std::vector<std::shared_ptr<const Lane>> wheel_lanes;  // one per wheel
+  double start = 0;         // travelled distance of the centre of mass at t = 0, m along the lane
+  double speed = 0;         // m/s at t = 0
+  double acceleration = 0;  // m/s^2 (constant)
+  bool backward = false;    // travels from the lane's end towards its start
+  std::vector<int> track;   // per wheel: 0 left (y >= 0), 1 right
+  std::shared_ptr<const TwoTrackProfile> road;
+  std::vector<VehicleSensor> sensors;
+  SourceLocation where;
+
+  double travelled(double t) const { return start + speed * t + 0.5 * acceleration * t * t; }
+  double travel_speed(double t) const { return speed + acceleration * t; }
+  // Position of wheel k along its lane and its rate of change.
+  double wheel_position(std::size_t k, double t) const {
+    const double d = travelled(t) + model->spec().wheels[k].x;
+    return backward ? wheel_lanes[k]->length() - d : d;
+  }
+  double wheel_rate(double t) const { return backward ? -travel_speed(t) : travel_speed(t); }
+};
+
+struct CouplingSettings {
+  enum class Method { iterative, monolithic } method = Method::iterative;
+  double tolerance = 1e-8;  // relative change of the bridge displacement between iterations
+  int max_iterations = 50;
+  enum class Relaxation { none, fixed, aitken } relaxation = Relaxation::none;
+  double omega = 1.0;       // fixed relaxation factor, or Aitken's first
+  bool stop_on_failure = true;
+  bool initial_static = false;  // start in coupled static equilibrium (a parked vehicle)
+  static constexpr double gravity = 9.81;  // m/s^2, as the vehicle types' static loads use
+  int static_samples = 400;     // crawl positions for the static reference of the DAF
+};
+
+struct VbiProblem {
+  std::map<std::string, std::shared_ptr<const VehicleModel>, std::less<>> vehicle_types;
+  std::map<std::string, std::shared_ptr<const TwoTrackProfile>, std::less<>> roads;
+  std::vector<VehiclePlacement> vehicles;
+  CouplingSettings coupling;
+  bool coupling_given = false;
+};
+
+}  // namespace trestle::vbi

@@ -1,0 +1,199 @@
+#include "plugins/vbi/vbi_results.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "core/assembly.hpp"
+#include "io/csv_writer.hpp"
+#include "solvers/cholmod_factor.hpp"
+#include "solvers/static_solver.hpp"
+
+namespace trestle::vbi {
+
+namespace {
+// A view that carries only the step and time (the channels read the run itself).
+class StepView final : public ResponseView {
+ public:
+  double displacement(int) const override { return 0; }
+  double velocity(int) const override { return 0; }
+  double acceleration(int) const override { return 0; }
+};
+}  // namespace
+
+RunHistory::RunHistory(std::string name, std::vector<std::pair<HistoryRecorder::Channel, Value>> channels, int every)
+    : current_(std::make_shared<const CoupledRun*>(nullptr)) {
+  std::vector<HistoryRecorder::Channel> plain;
+  for (auto& [channel, value] : channels) {
+    channel.value = [current = current_, value](const ResponseView&) { return value(**current); };
+    plain.push_back(std::move(channel));
+  }
+  history_ = std::make_unique<HistoryRecorder>(std::move(name), std::move(plain), every);
+}
+
+void RunHistory::observe(const CoupledRun& run) {
+  *current_ = &run;
+  StepView view;
+  view.step = run.report().step;
+  view.t = run.report().t;
+  history_->observe(view);
+}
+
+std::vector<std::unique_ptr<RunHistory>> make_run_histories(const VbiProblem& problem) {
+  std::vector<std::unique_ptr<RunHistory>> out;
+  std::vector<std::pair<HistoryRecorder::Channel, RunHistory::Value>> forces;
+  std::size_t k = 0;
+  for (const auto& v : problem.vehicles)
+    for (std::size_t w = 0; w < v.model->n_wheels(); ++w, ++k)
+      forces.push_back({{v.id + "_wheel" + std::to_string(w + 1) + "_P", "N", {}},
+                        [k](const CoupledRun& r) { return r.contacts()[k].force; }});
+  out.push_back(std::make_unique<RunHistory>("contact_forces", std::move(forces)));
+
+  for (std::size_t vi = 0; vi < problem.vehicles.size(); ++vi) {
+    const auto& v = problem.vehicles[vi];
+    const VehicleModel& m = *v.model;
+    if (m.n_dofs() == 0) continue;
+    std::vector<std::pair<HistoryRecorder::Channel, RunHistory::Value>> ch;
+    for (Eigen::Index d = 0; d < m.n_dofs(); ++d) {
+      const std::string& name = m.dof_names()[static_cast<std::size_t>(d)];
+      const bool rot = name == "pitch" || name == "roll";
+      ch.push_back({{name, rot ? "rad" : "m", {}}, [vi, d](const CoupledRun& r) { return r.vehicle_state(vi).u[d]; }});
+      ch.push_back({{name + "_acc", rot ? "rad/s^2" : "m/s^2", {}},
+                    [vi, d](const CoupledRun& r) { return r.vehicle_state(vi).a[d]; }});
+    }
+    std::vector<VehicleSensor> sensors = v.sensors;
+    if (sensors.empty()) sensors.push_back({"cg", 0, 0});
+    for (const auto& s : sensors) {
+      const Eigen::RowVectorXd row = m.body_point(s.x, s.y);
+      ch.push_back({{s.name + "_az", "m/s^2", {}}, [vi, row](const CoupledRun& r) { return row.dot(r.vehicle_state(vi).a); }});
+    }
+    out.push_back(std::make_unique<RunHistory>("vehicle_" + v.id, std::move(ch)));
+  }
+  out.push_back(std::make_unique<RunHistory>(
+      "iterations", std::vector<std::pair<HistoryRecorder::Channel, RunHistory::Value>>{
+                        {{"iterations", "1", {}}, [](const CoupledRun& r) { return static_cast<double>(r.report().iterations); }},
+                        {{"residual", "1", {}}, [](const CoupledRun& r) { return r.report().residual; }}}));
+  return out;
+}
+
+std::vector<double> crawl_static_peaks(const Model& model, const DofMap& map, const VbiProblem& problem,
+                                       const TransientSettings& s, const std::vector<int>& eqs) {
+  CholmodFactor K;
+  factor_stiffness(assemble(model, map, MatrixKind::stiffness), map, K);
+  std::vector<double> peak(eqs.size(), 0.0);
+  const int samples = problem.coupling.static_samples;
+  const double t_end = s.t0 + s.dt * static_cast<double>(s.n_steps);
+  Eigen::VectorXd f(static_cast<Eigen::Index>(map.n_free())), u;
+  DeckPoint point;
+  for (int j = 0; j < samples; ++j) {
+    const double t = s.t0 + (t_end - s.t0) * j / (samples - 1);
+    f.setZero();
+    bool any = false;
+    for (const auto& v : problem.vehicles)
+      for (std::size_t k = 0; k < v.model->n_wheels(); ++k) {
+        v.wheel_lanes[k]->locate(v.wheel_position(k, t), point);
+        for (const auto& part : point.parts) {
+          const Eigen::MatrixXd N = part.element->interpolation(part.xi);
+          const auto& dofs = part.element->dofs();
+          for (std::size_t i = 0; i < dofs.size(); ++i)
+            if (int eq = map.equation(dofs[i].node, dofs[i].dof); eq >= 0) {
+              f[eq] -= N(2, static_cast<Eigen::Index>(i)) * part.weight * v.model->static_load(k);
+              any = true;
+            }
+        }
+      }
+    if (!any) continue;
+    K.solve(f, u);
+    for (std::size_t i = 0; i < eqs.size(); ++i)
+      if (eqs[i] >= 0 && std::abs(u[eqs[i]]) > std::abs(peak[i])) peak[i] = u[eqs[i]];
+  }
+  return peak;
+}
+
+std::string summary_markdown(const RunSummary& s, const CoupledRun& run,
+                             const std::vector<const HistoryRecorder*>& histories) {
+  std::ostringstream o;
+  char line[512];
+  o << "| quantity | unit | max | at t (s) | min | at t (s) |\n|---|---|---:|---:|---:|---:|\n";
+  for (const HistoryRecorder* h : histories) {
+    if (h->name() == "iterations") continue;
+    for (std::size_t k = 0; k < h->channels().size(); ++k) {
+      const Peak& p = h->peaks()[k];
+      std::snprintf(line, sizeof line, "| %s:%s | %s | %.6g | %.4f | %.6g | %.4f |\n", h->name().c_str(),
+                    h->channels()[k].name.c_str(), h->channels()[k].unit.c_str(), p.max, p.t_max, p.min, p.t_min);
+      o << line;
+    }
+  }
+  if (!s.dafs.empty()) {
+    o << "\n| bridge displacement | dynamic peak (m) | static crawl peak (m) | DAF |\n|---|---:|---:|---:|\n";
+    for (const auto& d : s.dafs) {
+      std::snprintf(line, sizeof line, "| %s | %.6g | %.6g | %.4f |\n", d.channel.c_str(), d.dynamic_peak, d.static_peak, d.daf);
+      o << line;
+    }
+  }
+  o << "\n| wheel | lift-offs | landings |\n|---|---:|---:|\n";
+  for (const Contact& c : run.contacts()) {
+    std::snprintf(line, sizeof line, "| %s wheel %zu | %ld | %ld |\n", run.problem().vehicles[c.vehicle].id.c_str(),
+                  c.wheel + 1, c.lift_offs, c.landings);
+    o << line;
+  }
+  return o.str();
+}
+
+std::vector<std::string> write_summary(const std::string& dir, const RunSummary& s, const CoupledRun& run,
+                                       const std::vector<const HistoryRecorder*>& histories) {
+  const std::string json_path = dir + "/summary.json", md_path = dir + "/summary.md";
+  {
+    std::ofstream j(json_path);
+    j.precision(17);
+    j << "{\n  \"deck\": \"" << s.deck << "\",\n  \"coupling\": \"" << s.coupling << "\",\n  \"dt_s\": " << s.dt
+      << ",\n  \"steps\": " << s.stats.steps << ",\n  \"wall_s\": " << s.stats.wall_seconds
+      << ",\n  \"iterations_mean\": " << static_cast<double>(s.stats.total_iterations) / std::max<long>(1, s.stats.steps)
+      << ",\n  \"iterations_max\": " << s.stats.max_iterations << ",\n  \"unconverged_steps\": " << s.stats.unconverged_steps
+      << ",\n  \"peaks\": [";
+    bool first = true;
+    for (const HistoryRecorder* h : histories)
+      for (std::size_t k = 0; k < h->channels().size(); ++k) {
+        const Peak& p = h->peaks()[k];
+        j << (first ? "\n" : ",\n") << "    {\"recorder\": \"" << h->name() << "\", \"channel\": \"" << h->channels()[k].name
+          << "\", \"unit\": \"" << h->channels()[k].unit << "\", \"max\": " << p.max << ", \"t_max\": " << p.t_max
+          << ", \"min\": " << p.min << ", \"t_min\": " << p.t_min << "}";
+        first = false;
+      }
+    j << "\n  ],\n  \"daf\": [";
+    first = true;
+    for (const auto& d : s.dafs) {
+      j << (first ? "\n" : ",\n") << "    {\"channel\": \"" << d.channel << "\", \"dynamic_peak_m\": " << d.dynamic_peak
+        << ", \"static_peak_m\": " << d.static_peak << ", \"daf\": " << d.daf << "}";
+      first = false;
+    }
+    j << "\n  ],\n  \"wheels\": [";
+    first = true;
+    for (const Contact& c : run.contacts()) {
+      j << (first ? "\n" : ",\n") << "    {\"vehicle\": \"" << run.problem().vehicles[c.vehicle].id << "\", \"wheel\": "
+        << c.wheel + 1 << ", \"static_load_N\": " << c.W << ", \"lift_offs\": " << c.lift_offs
+        << ", \"landings\": " << c.landings << "}";
+      first = false;
+    }
+    j << "\n  ]\n}\n";
+    if (!j) throw std::runtime_error("cannot write '" + json_path + "'");
+  }
+  std::ofstream m(md_path);
+  m << "# " << s.deck << "\n\n" << summary_markdown(s, run, histories);
+  if (!m) throw std::runtime_error("cannot write '" + md_path + "'");
+  return {json_path, md_path};
+}
+
+std::string write_events(const std::string& dir, const CoupledRun& run) {
+  CsvWriter w(dir + "/events.csv", {"time_s", "vehicle", "wheel", "event"});
+  for (const ContactEvent& e : run.events()) {
+    const Contact& c = run.contacts()[e.contact];
+    w.cell(e.t).cell(run.problem().vehicles[c.vehicle].id).cell(static_cast<double>(c.wheel + 1))
+        .cell(std::string(e.lift_off ? "lift-off" : "landing"));
+    w.end_row();
+  }
+  return w.path();
+}
+
+}  // namespace trestle::vbi

@@ -1,0 +1,60 @@
+#pragma once
+// Results of a vehicle-bridge run: histories of contact forces, vehicle responses and
+// iterations (recorders observing the coupled run), lift-off events, the dynamic
+// amplification factors (DAF) against a quasi-static crawl of the same vehicles, and a
+// summary as JSON and Markdown.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "io/recorders.hpp"
+#include "plugins/vbi/coupled_solver.hpp"
+
+namespace trestle::vbi {
+
+// A HistoryRecorder whose channels read the coupled run.
+class RunHistory final : public VbiObserver {
+ public:
+  using Value = std::function<double(const CoupledRun&)>;
+  RunHistory(std::string name, std::vector<std::pair<HistoryRecorder::Channel, Value>> channels, int every = 1);
+  void observe(const CoupledRun& run) override;
+  const HistoryRecorder& history() const { return *history_; }
+
+ private:
+  std::unique_ptr<HistoryRecorder> history_;
+  std::shared_ptr<const CoupledRun*> current_;
+};
+
+// Contact forces of every wheel (contact_forces), each vehicle's DOFs and body sensors
+// (vehicle_ID), and the iterations of each step (iterations).
+std::vector<std::unique_ptr<RunHistory>> make_run_histories(const VbiProblem& problem);
+
+// For each equation: the static displacement of largest magnitude while the vehicles crawl
+// along their paths (their static wheel loads at `samples` positions over the run).
+std::vector<double> crawl_static_peaks(const Model& model, const DofMap& map, const VbiProblem& problem,
+                                       const TransientSettings& settings, const std::vector<int>& equations);
+
+struct RunSummary {
+  std::string deck;
+  CoupledStats stats;
+  double dt = 0;
+  std::string coupling;
+  // Per bridge displacement channel: the DAF (|dynamic peak| / |static peak|, same sign).
+  struct Daf {
+    std::string channel;
+    double dynamic_peak, static_peak, daf;
+  };
+  std::vector<Daf> dafs;
+};
+
+// Writes summary.json and summary.md; returns their paths.
+std::vector<std::string> write_summary(const std::string& dir, const RunSummary& summary, const CoupledRun& run,
+                                       const std::vector<const HistoryRecorder*>& histories);
+// The Markdown table (also printed by trestle run).
+std::string summary_markdown(const RunSummary& summary, const CoupledRun& run,
+                             const std::vector<const HistoryRecorder*>& histories);
+// events.csv: lift-offs and landings.
+std::string write_events(const std::string& dir, const CoupledRun& run);
+
+}  // namespace trestle::vbi

@@ -1,0 +1,95 @@
+#include "plugins/vbi/vehicle.hpp"
+
+#include <numeric>
+#include <stdexcept>
+
+namespace trestle::vbi {
+
+VehicleModel::VehicleModel(VehicleSpec spec, double g) : spec_(std::move(spec)) {
+  const auto& s = spec_;
+  const std::size_t nw = s.wheels.size();
+  if (nw == 0) throw std::invalid_argument("vehicle '" + s.id + "' has no wheels");
+  wheel_dof_.assign(nw, -1);
+  static_load_.assign(nw, 0.0);
+
+  if (s.contact == ContactKind::force) {
+    for (std::size_t k = 0; k < nw; ++k) static_load_[k] = s.wheels[k].force;
+    return;
+  }
+  if (s.contact == ContactKind::rigid) {
+    for (std::size_t k = 0; k < nw; ++k) static_load_[k] = s.wheels[k].mass * g;
+    return;
+  }
+
+  // Body DOFs, then one DOF per wheel.
+  int n = 0;
+  dof_names_.push_back("bounce");
+  ++n;
+  if (s.pitch) {
+    pitch_dof_ = n++;
+    dof_names_.push_back("pitch");
+  }
+  if (s.roll) {
+    roll_dof_ = n++;
+    dof_names_.push_back("roll");
+  }
+  for (std::size_t k = 0; k < nw; ++k) {
+    wheel_dof_[k] = n++;
+    dof_names_.push_back("wheel" + std::to_string(k + 1));
+  }
+  M_ = Eigen::MatrixXd::Zero(n, n);
+  C_ = Eigen::MatrixXd::Zero(n, n);
+  K_ = Eigen::MatrixXd::Zero(n, n);
+  M_(0, 0) = s.body_mass;
+  if (pitch_dof_ >= 0) M_(pitch_dof_, pitch_dof_) = s.pitch_inertia;
+  if (roll_dof_ >= 0) M_(roll_dof_, roll_dof_) = s.roll_inertia;
+  for (std::size_t k = 0; k < nw; ++k) {
+    const WheelSpec& w = s.wheels[k];
+    M_(wheel_dof_[k], wheel_dof_[k]) = w.mass;
+    // Suspension stretch = body point motion - wheel motion.
+    Eigen::VectorXd d = body_point(w.x, w.y).transpose();
+    d[wheel_dof_[k]] -= 1;
+    K_ += w.suspension_k * d * d.transpose();
+    C_ += w.suspension_c * d * d.transpose();
+  }
+  // Static wheel loads: the vehicle's weight on tyres standing on a rigid road, shared as the
+  // springs share it (a vehicle on four or more wheels is statically indeterminate).
+  Eigen::MatrixXd K_tyres = K_;
+  for (std::size_t k = 0; k < nw; ++k) K_tyres(wheel_dof_[k], wheel_dof_[k]) += s.wheels[k].tyre_k;
+  Eigen::VectorXd weight = Eigen::VectorXd::Zero(n);
+  weight[0] = -s.body_mass * g;
+  for (std::size_t k = 0; k < nw; ++k) weight[wheel_dof_[k]] = -s.wheels[k].mass * g;
+  const Eigen::VectorXd u = K_tyres.ldlt().solve(weight);
+  for (std::size_t k = 0; k < nw; ++k) static_load_[k] = -s.wheels[k].tyre_k * u[wheel_dof_[k]];
+}
+
+double VehicleModel::total_mass() const {
+  if (spec_.contact == ContactKind::force) return 0;
+  double m = spec_.contact == ContactKind::tyre ? spec_.body_mass : 0.0;
+  for (const auto& w : spec_.wheels) m += w.mass;
+  return m;
+}
+
+Eigen::RowVectorXd VehicleModel::body_point(double x, double y) const {
+  Eigen::RowVectorXd r = Eigen::RowVectorXd::Zero(M_.rows());
+  if (M_.rows() == 0) return r;
+  r[0] = 1;
+  if (pitch_dof_ >= 0) r[pitch_dof_] = -x;
+  if (roll_dof_ >= 0) r[roll_dof_] = y;
+  return r;
+}
+
+Eigen::VectorXd VehicleModel::settle(const Eigen::VectorXd& z_road) const {
+  const Eigen::Index n = n_dofs();
+  if (n == 0) return {};
+  Eigen::MatrixXd K = K_;
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(n);
+  for (std::size_t k = 0; k < n_wheels(); ++k) {
+    const double kt = spec_.wheels[k].tyre_k;
+    K(wheel_dof_[k], wheel_dof_[k]) += kt;
+    f[wheel_dof_[k]] += kt * z_road[static_cast<Eigen::Index>(k)];
+  }
+  return K.ldlt().solve(f);
+}
+
+}  // namespace trestle::vbi

@@ -1,0 +1,80 @@
+#pragma once
+// Vehicle models for vehicle-bridge interaction. Every template (quarter car, half car, full
+// car, rigid multi-axle truck) is a rigid body on suspended wheels:
+//   body DOFs: bounce z (up), pitch theta (about the vehicle's y axis), roll phi (about x);
+//   one vertical DOF per wheel mass.
+// A body point at (x, y) (x forward, y to the left, from the body's centre of mass) moves by
+// z - x theta + y phi. DOFs are measured from the static equilibrium on a flat rigid road, so
+// gravity does not appear in the equations of motion; it sets the static wheel loads.
+// A moving force has no DOFs (its wheels press with constant loads); a moving mass rides on
+// the deck without a tyre (rigid contact).
+
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+namespace trestle::vbi {
+
+enum class ContactKind {
+  tyre,   // a wheel mass on a tyre spring-dashpot
+  rigid,  // a mass that follows the deck (moving mass)
+  force,  // a constant force (moving force)
+};
+
+struct WheelSpec {
+  double x = 0, y = 0;            // position from the body's centre of mass, m (x forward, y left)
+  double suspension_k = 0;        // N/m
+  double suspension_c = 0;        // N*s/m
+  double mass = 0;                // wheel (unsprung) mass, kg; moving mass: the mass
+  double tyre_k = 0;              // N/m
+  double tyre_c = 0;              // N*s/m
+  double force = 0;               // moving force: the downward force, N
+};
+
+struct VehicleSpec {
+  std::string id;
+  std::string template_name;      // quarter_car, half_car, full_car, truck, moving_force, moving_mass
+  double body_mass = 0;           // kg
+  double pitch_inertia = 0;       // kg*m^2 about y
+  double roll_inertia = 0;        // kg*m^2 about x
+  bool pitch = false, roll = false;
+  ContactKind contact = ContactKind::tyre;
+  std::vector<WheelSpec> wheels;
+};
+
+class VehicleModel {
+ public:
+  explicit VehicleModel(VehicleSpec spec, double gravity = 9.81);
+
+  const VehicleSpec& spec() const { return spec_; }
+  const std::string& id() const { return spec_.id; }
+  Eigen::Index n_dofs() const { return M_.rows(); }
+  std::size_t n_wheels() const { return spec_.wheels.size(); }
+  ContactKind contact() const { return spec_.contact; }
+  // Matrices of the vehicle alone (suspension, no tyres), over its DOFs.
+  const Eigen::MatrixXd& M() const { return M_; }
+  const Eigen::MatrixXd& C() const { return C_; }
+  const Eigen::MatrixXd& K() const { return K_; }
+  // DOF of wheel k's mass, or -1 (force and rigid contacts have none).
+  int wheel_dof(std::size_t k) const { return wheel_dof_[k]; }
+  // Static wheel load (compression, N) on a flat rigid road.
+  double static_load(std::size_t k) const { return static_load_[k]; }
+  double total_mass() const;
+  // Names of the DOFs ("bounce", "pitch", "roll", "wheel1", ...).
+  const std::vector<std::string>& dof_names() const { return dof_names_; }
+  // Row that gives the vertical motion of body point (x, y) from the DOFs.
+  Eigen::RowVectorXd body_point(double x, double y) const;
+  // Static displacement of the DOFs when the tyres stand on road elevations z_road (one per
+  // wheel), the vehicle's own weight being already balanced at z_road = 0.
+  Eigen::VectorXd settle(const Eigen::VectorXd& z_road) const;
+
+ private:
+  VehicleSpec spec_;
+  Eigen::MatrixXd M_, C_, K_;
+  std::vector<int> wheel_dof_;
+  std::vector<double> static_load_;
+  std::vector<std::string> dof_names_;
+  int pitch_dof_ = -1, roll_dof_ = -1;
+};
+
+}  // namespace trestle::vbi

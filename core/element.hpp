@@ -55,6 +55,9 @@ class Element {
   // shape functions. A force F at that point is then the nodal load N' F. Returns an empty
   // matrix for elements that are not lines.
   virtual Eigen::MatrixXd interpolation(double /*xi*/) const { return {}; }
+  // d N / d x along the element's axis at xi (same shape; empty for non-line elements): the
+  // slope of the deflected line under a moving point.
+  virtual Eigen::MatrixXd interpolation_slope(double /*xi*/) const { return {}; }
 
  protected:
   Eigen::MatrixXd zero() const {

@@ -28,13 +28,17 @@ class ElementChain {
     length_ += L;
   }
   double length() const { return length_; }
-  // Element and xi at s in [0, length].
-  std::pair<const Element*, double> at(double s) const {
+  // Element, xi and d xi / d s at s in [0, length].
+  struct Where {
+    const Element* element;
+    double xi, dxi_ds;
+  };
+  Where at(double s) const {
     auto it = std::upper_bound(segments_.begin(), segments_.end(), s,
                                [](double v, const Segment& g) { return v < g.s0; });
     const Segment& g = it == segments_.begin() ? segments_.front() : *(it - 1);
     const double t = std::clamp((s - g.s0) / g.length, 0.0, 1.0);
-    return {g.element, g.reversed ? 1 - t : t};
+    return {g.element, g.reversed ? 1 - t : t, (g.reversed ? -1.0 : 1.0) / g.length};
   }
   Vec3 position(double s) const {
     const Segment& g = s <= 0 ? segments_.front() : s >= length_ ? segments_.back() : *std::prev(std::upper_bound(
@@ -56,8 +60,8 @@ class BeamLineLane final : public Lane {
   void locate(double s, DeckPoint& p) const override {
     p.parts.clear();
     if (s < 0 || s > chain_.length()) return;
-    auto [e, xi] = chain_.at(s);
-    p.parts.push_back({e, xi, 1.0});
+    const auto w = chain_.at(s);
+    p.parts.push_back({w.element, w.xi, 1.0, w.dxi_ds});
   }
   Vec3 position(double s) const override { return chain_.position(s); }
 
@@ -74,12 +78,12 @@ class GrillageLane final : public Lane {
     p.parts.clear();
     if (s < 0 || s > left_.length()) return;
     if (eta_ < 1) {
-      auto [e, xi] = left_.at(s);
-      p.parts.push_back({e, xi, 1 - eta_});
+      const auto w = left_.at(s);
+      p.parts.push_back({w.element, w.xi, 1 - eta_, w.dxi_ds});
     }
     if (eta_ > 0) {
-      auto [e, xi] = right_.at(s);
-      p.parts.push_back({e, xi, eta_});
+      const auto w = right_.at(s);
+      p.parts.push_back({w.element, w.xi, eta_, w.dxi_ds});
     }
   }
   Vec3 position(double s) const override {

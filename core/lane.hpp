@@ -19,6 +19,7 @@ struct DeckPoint {
     const Element* element;
     double xi;      // fraction of the element's length from its first node
     double weight;  // share of the point carried by this element
+    double dxi_ds;  // rate of xi with distance along the lane (+-1 / element length)
   };
   std::vector<Part> parts;
   bool on_deck() const { return !parts.empty(); }

@@ -20,6 +20,7 @@ class Beam2d final : public Element {
   bool has_mass() const override { return props_.mass_per_length > 0; }
   double length() const { return length_; }
   Eigen::MatrixXd interpolation(double xi) const override;
+  Eigen::MatrixXd interpolation_slope(double xi) const override;
   Eigen::VectorXd local_end_forces(const Eigen::VectorXd& u) const override;
 
  private:

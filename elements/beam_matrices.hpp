@@ -75,3 +75,13 @@ inline Eigen::Vector4d hermite(double xi, double L) {
 }
 
 }  // namespace trestle::beam
+
+namespace trestle::beam {
+
+// d/dx of the Hermite functions above (x = xi L).
+inline Eigen::Vector4d hermite_slope(double xi, double L) {
+  const double x2 = xi * xi;
+  return {(-6 * xi + 6 * x2) / L, 1 - 4 * xi + 3 * x2, (6 * xi - 6 * x2) / L, 3 * x2 - 2 * xi};
+}
+
+}  // namespace trestle::beam

@@ -79,6 +79,16 @@ Eigen::MatrixXd Frame3d::interpolation(double xi) const {
   return rotation_.transpose() * n * transformation();
 }
 
+Eigen::MatrixXd Frame3d::interpolation_slope(double xi) const {
+  const Eigen::Vector4d h = beam::hermite_slope(xi, length_);
+  Eigen::MatrixXd n = Eigen::MatrixXd::Zero(3, 12);
+  n(0, 0) = -1 / length_;
+  n(0, 6) = 1 / length_;
+  n(1, 1) = h[0], n(1, 5) = h[1], n(1, 7) = h[2], n(1, 11) = h[3];
+  n(2, 2) = h[0], n(2, 4) = -h[1], n(2, 8) = h[2], n(2, 10) = -h[3];
+  return rotation_.transpose() * n * transformation();
+}
+
 Eigen::VectorXd Frame3d::local_end_forces(const Eigen::VectorXd& u) const {
   return local_stiffness() * (transformation() * u);
 }

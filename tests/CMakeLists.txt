@@ -20,6 +20,10 @@ trestle_test(test_examples)
 trestle_test(test_time_integration)
 trestle_test(test_moving_loads)
 trestle_test(test_transient_decks)
+trestle_test(test_vbi)
+target_link_libraries(test_vbi PRIVATE trestle::vbi)
+trestle_test(test_roughness)
+target_link_libraries(test_roughness PRIVATE trestle::vbi)
 
 # The committed deck reference must equal what the program generates.
 add_test(NAME "deck reference is current"

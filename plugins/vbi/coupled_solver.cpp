@@ -29,6 +29,12 @@ double dot(const Contact& c, const Eigen::VectorXd& x) {
   return s;
 }
 
+double dot(const std::vector<int>& eq, const std::vector<double>& w, const Eigen::VectorXd& x) {
+  double s = 0;
+  for (std::size_t i = 0; i < eq.size(); ++i) s += w[i] * x[eq[i]];
+  return s;
+}
+
 }  // namespace
 
 // A vehicle with DOFs: its integrator, and the inverse of its effective matrix without tyres
@@ -97,29 +103,38 @@ void CoupledRun::update_kinematics(double t) {
     c.position = v.wheel_position(c.wheel, t);
     const RoadProfile& road = v.track[c.wheel] == 0 ? *v.road->left : *v.road->right;
     c.road = road.elevation(c.position);
-    c.road_rate = road.slope(c.position) * v.wheel_rate(t);
+    c.rate = v.wheel_rate(t);
+    c.road_rate = road.slope(c.position) * c.rate;
     v.wheel_lanes[c.wheel]->locate(c.position, point);
     c.on_deck = point.on_deck();
     c.eq.clear();
     c.n.clear();
+    c.slope.clear();
     for (const auto& part : point.parts) {
       const Eigen::MatrixXd N = part.element->interpolation(part.xi);
+      const Eigen::MatrixXd dN = part.element->interpolation_slope(part.xi);
+      // d/ds = dN/dx * dx/ds, and dx/ds = +-1 as the lane runs with or against the element.
+      const double sign = part.dxi_ds >= 0 ? 1.0 : -1.0;
       const auto& dofs = part.element->dofs();
       for (std::size_t i = 0; i < dofs.size(); ++i) {
         const int eq = map_.equation(dofs[i].node, dofs[i].dof);
-        const double value = N(2, static_cast<Eigen::Index>(i)) * part.weight;
-        if (eq >= 0 && value != 0) {
+        const auto ii = static_cast<Eigen::Index>(i);
+        const double value = N(2, ii) * part.weight;
+        const double slope = dN.size() ? dN(2, ii) * part.weight * sign : 0.0;
+        if (eq >= 0 && (value != 0 || slope != 0)) {
           c.eq.push_back(eq);
           c.n.push_back(value);
+          c.slope.push_back(slope);
         }
       }
     }
+    c.obs = c.n;
   }
 }
 
 // P = P_hat + s (y - a_w) is each contact force as a function of the step-end accelerations of
 // the deck point (y) and of the wheel mass (a_w), from the integrators' predictors.
-void CoupledRun::contact_predictions(std::vector<double>& P_hat, std::vector<double>& s) const {
+void CoupledRun::contact_predictions(std::vector<double>& P_hat, std::vector<double>& s) {
   const auto& p = settings_.integrator;
   const double b = p.beta * settings_.dt * settings_.dt, g = p.gamma * settings_.dt;
   const Eigen::VectorXd& ub = bridge_int_->predicted_u();
@@ -127,7 +142,7 @@ void CoupledRun::contact_predictions(std::vector<double>& P_hat, std::vector<dou
   P_hat.resize(contacts_.size());
   s.resize(contacts_.size());
   for (std::size_t k = 0; k < contacts_.size(); ++k) {
-    const Contact& c = contacts_[k];
+    Contact& c = contacts_[k];
     switch (c.kind) {
       case ContactKind::force:
         P_hat[k] = c.W, s[k] = 0;
@@ -136,10 +151,15 @@ void CoupledRun::contact_predictions(std::vector<double>& P_hat, std::vector<dou
         P_hat[k] = c.W, s[k] = c.on_deck ? c.mass : 0.0;
         break;
       case ContactKind::tyre: {
+        // The contact point moves along the deflected deck: dz_c/dt = N v + (ds/dt) N' u + dr/dt.
         const auto& vi = *vehicles_[c.vehicle]->integrator;
-        const double zc = dot(c, ub) + c.road, vc = dot(c, vb) + c.road_rate;
+        const double zc = dot(c, ub) + c.road;
+        const double vc = dot(c, vb) + c.rate * dot(c.eq, c.slope, ub) + c.road_rate;
         P_hat[k] = c.W + c.kt * (zc - vi.predicted_u()[c.dof]) + c.ct * (vc - vi.predicted_v()[c.dof]);
         s[k] = c.kt * b + c.ct * g;
+        // P = P_hat + s (obs . a_b - a_w): the convective term adds ct ds/dt beta dt^2 N' a_b.
+        for (std::size_t i = 0; i < c.eq.size(); ++i)
+          c.obs[i] = c.n[i] + (s[k] > 0 ? c.ct * c.rate * b / s[k] : 0.0) * c.slope[i];
         break;
       }
     }
@@ -159,7 +179,7 @@ const Eigen::VectorXd& CoupledRun::influence(int eq) {
 
 void CoupledRun::deck_acceleration(const Eigen::VectorXd& a_b, std::vector<double>& y) const {
   y.resize(contacts_.size());
-  for (std::size_t k = 0; k < contacts_.size(); ++k) y[k] = dot(contacts_[k], a_b);
+  for (std::size_t k = 0; k < contacts_.size(); ++k) y[k] = dot(contacts_[k].eq, contacts_[k].obs, a_b);
 }
 
 void CoupledRun::contact_load(const std::vector<double>& P, Eigen::VectorXd& f) const {
@@ -283,7 +303,7 @@ void CoupledRun::solve_monolithic(const Eigen::VectorXd& x0, const std::vector<d
       for (Eigen::Index l = 0; l < nc; ++l) {
         const auto lu = static_cast<std::size_t>(l);
         if (!active[lu]) continue;
-        double g = z[lu].size() ? dot(c, z[lu]) : 0.0;
+        double g = z[lu].size() ? dot(c.eq, c.obs, z[lu]) : 0.0;
         const Contact& d = contacts_[lu];
         if (d.vehicle == c.vehicle && c.dof >= 0 && d.dof >= 0) g += vr.A_inv(c.dof, d.dof);
         A(k, l) += s[ku] * w * g;

@@ -45,6 +45,10 @@ struct Contact {
   bool on_deck = false;
   std::vector<int> eq;     // bridge equations the deck point moves with ...
   std::vector<double> n;   // ... and its vertical displacement per unit of each
+  std::vector<double> slope;  // ... and the slope of the deck line there, per unit of each
+  // P depends on the deck through obs . a_bridge (tyre: n plus the convective slope term).
+  std::vector<double> obs;
+  double rate = 0;         // d position / dt, m/s
   double force = 0;        // P, N
   bool in_contact = true;
   long lift_offs = 0, landings = 0;
@@ -103,7 +107,8 @@ class CoupledRun {
  private:
   struct VehicleRun;
   void update_kinematics(double t);
-  void contact_predictions(std::vector<double>& P_hat, std::vector<double>& s) const;
+  // Also sets each tyre contact's obs row for this step.
+  void contact_predictions(std::vector<double>& P_hat, std::vector<double>& s);
   void solve_monolithic(const Eigen::VectorXd& x0, const std::vector<double>& P_hat, const std::vector<double>& s);
   void solve_iterative(const Eigen::VectorXd& rhs_b, const std::vector<double>& P_hat, const std::vector<double>& s);
   // Contact forces of vehicle v's wheels for bridge contact accelerations y (active-set on lift-off).

@@ -234,8 +234,9 @@ void build_road(const ItemInput& in, Model& model) {
                                           : TrackCorrelation::coherent;
       *road = iso_8608_profiles(o, c, p.real("track_width"), p.real("kappa"));
     }
-  } catch (const std::runtime_error& e) {
-    if (dynamic_cast<const InputError*>(&e)) throw;
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {  // a bad profile file or option from the roughness module
     throw InputError(p.has("file") ? p.where("file") : in.where, e.what());
   }
   if (!problem(model).roads.emplace(p.text("id"), road).second)

@@ -1,0 +1,337 @@
+// The vehicle-bridge plugin against independent results: static wheel loads, a parked
+// vehicle, the moving-force template against the kernel's moving force, stiff vehicles
+// against the moving mass, iterative against monolithic coupling, convergence in dt, a wheel
+// thrown by a bump, and reproducible roughness.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "core/assembly.hpp"
+#include "io/recorders.hpp"
+#include "io/transient_setup.hpp"
+#include "plugins/vbi/register_vbi.hpp"
+#include "plugins/vbi/vbi_results.hpp"
+#include "solvers/cholmod_factor.hpp"
+#include "solvers/static_solver.hpp"
+#include "test_support.hpp"
+
+using namespace trestle;
+using namespace trestle::vbi;
+using Catch::Matchers::Contains;
+using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
+
+namespace {
+
+const Registries& registries() {
+  static const Registries r = [] {
+    Registries x;
+    register_core_items(x);
+    register_elements(x);
+    register_vbi(x);
+    return x;
+  }();
+  return r;
+}
+
+Deck vbi_deck(const std::string& text) { return read_deck_text("vbi.xml", text, registries()); }
+
+// A 2D simply supported 10 m beam of 20 elements (nodes 0..20) with `model` and `analysis` inserted.
+std::string beam(const std::string& model, const std::string& analysis, const std::string& recorders = "") {
+  std::string s = "<trestle version=\"1\"><model dimension=\"2\">\n"
+                  "<material id=\"steel\" E=\"2e11\" nu=\"0.3\" density=\"7850\"/>\n"
+                  "<section id=\"rect\" A=\"0.02\" Iy=\"6.666666666666667e-05\"/>\n";
+  for (int i = 0; i <= 20; ++i) s += "<node id=\"" + std::to_string(i) + "\" x=\"" + test::num(0.5 * i) + "\"/>\n";
+  for (int i = 0; i < 20; ++i)
+    s += "<beam2d id=\"e" + std::to_string(i) + "\" n1=\"" + std::to_string(i) + "\" n2=\"" + std::to_string(i + 1) +
+         "\" material=\"steel\" section=\"rect\"/>\n";
+  s += "<fix node=\"0\" dofs=\"ux uz\"/><fix node=\"20\" dofs=\"uz\"/>\n" + model + "</model>\n<analysis>" + analysis +
+       "</analysis>\n<recorders><node_history name=\"mid\" node=\"10\" dofs=\"uz\"/>" + recorders + "</recorders></trestle>\n";
+  return s;
+}
+
+const std::string half_car =
+    "<half_car id=\"hc\" body_mass=\"800\" pitch_inertia=\"900\">\n"
+    "<axle x=\"1.2\" ks=\"6e4\" cs=\"2e3\" wheel_mass=\"60\" kt=\"4e5\" ct=\"500\"/>\n"
+    "<axle x=\"-1.8\" ks=\"8e4\" cs=\"2e3\" wheel_mass=\"70\" kt=\"4e5\" ct=\"500\"/></half_car>\n";
+
+struct Result {
+  std::vector<std::vector<double>> mid;              // bridge midspan rows (t, uz)
+  std::vector<std::vector<double>> forces, vehicle;  // contact forces, first vehicle's history
+  CoupledStats stats;
+  std::vector<Contact> contacts;
+};
+
+Result run(const Deck& d) {
+  const DofMap map(*d.model);
+  const RayleighDamping r = resolve_rayleigh(d, map);
+  auto recs = make_recorders(d, map, r);
+  auto hist = make_run_histories(*d.model->find_extension<VbiProblem>());
+  std::vector<StepObserver*> bo{recs[0].get()};
+  std::vector<VbiObserver*> vo;
+  for (auto& h : hist) vo.push_back(h.get());
+  CoupledRun run(*d.model, map, *d.model->find_extension<VbiProblem>(), transient_settings(d, map, r));
+  Result out;
+  out.stats = run.run(bo, vo);
+  out.mid = recs[0]->rows();
+  out.forces = hist[0]->history().rows();
+  if (hist.size() > 2) out.vehicle = hist[1]->history().rows();
+  out.contacts = run.contacts();
+  return out;
+}
+
+double max_abs_difference(const std::vector<std::vector<double>>& a, const std::vector<std::vector<double>>& b) {
+  REQUIRE(a.size() == b.size());
+  double worst = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (std::size_t j = 1; j < a[i].size(); ++j) worst = std::max(worst, std::abs(a[i][j] - b[i][j]));
+  return worst;
+}
+
+// Replaces the one occurrence of `what` in `text`.
+void replace(std::string& text, const std::string& what, const std::string& with) {
+  const auto at = text.find(what);
+  REQUIRE(at != std::string::npos);
+  text.replace(at, what.size(), with);
+}
+
+double max_abs(const std::vector<std::vector<double>>& a) {
+  double m = 0;
+  for (const auto& r : a)
+    for (std::size_t j = 1; j < r.size(); ++j) m = std::max(m, std::abs(r[j]));
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("static wheel loads are the weight shares") {
+  SECTION("the seed's lab vehicle: four equal shares of 45.24 kg") {
+    const Deck d = vbi_deck("<trestle version=\"1\"><model><include file=\"" +
+                            test::source_path("examples/vehicles/seed-lab-vehicle.xml") + "\"/></model></trestle>");
+    const auto& v = *d.model->find_extension<VbiProblem>()->vehicle_types.at("seed-lab-vehicle");
+    CHECK_THAT(v.total_mass(), WithinRel(45.24, 1e-12));
+    for (std::size_t k = 0; k < 4; ++k) CHECK_THAT(v.static_load(k), WithinRel(45.24 * 9.81 / 4, 1e-12));
+  }
+  SECTION("a three-axle truck (statically indeterminate): loads balance weight and moment") {
+    const Deck d = vbi_deck(
+        "<trestle version=\"1\"><model><truck id=\"t\" body_mass=\"20000\" pitch_inertia=\"1e5\" roll_inertia=\"2e4\">"
+        "<axle x=\"3.5\" track=\"2\" ks=\"4e5\" wheel_mass=\"600\" kt=\"1.5e6\"/>"
+        "<axle x=\"-1.5\" track=\"2\" ks=\"1e6\" wheel_mass=\"1000\" kt=\"3e6\"/>"
+        "<axle x=\"-2.8\" track=\"2\" ks=\"1e6\" wheel_mass=\"1000\" kt=\"3e6\"/></truck></model></trestle>");
+    const auto& v = *d.model->find_extension<VbiProblem>()->vehicle_types.at("t");
+    double sum = 0, moment = 0, body_moment = 0;
+    for (std::size_t k = 0; k < v.n_wheels(); ++k) {
+      sum += v.static_load(k);
+      moment += v.static_load(k) * v.spec().wheels[k].x;
+      body_moment += v.spec().wheels[k].mass * 9.81 * v.spec().wheels[k].x;  // wheel weights act at the wheels
+    }
+    CHECK_THAT(sum, WithinRel(v.total_mass() * 9.81, 1e-12));
+    CHECK_THAT(moment, WithinAbs(body_moment, 1e-6 * sum));
+    CHECK_THAT(v.static_load(0), WithinRel(v.static_load(1), 1e-12));  // left = right
+  }
+}
+
+TEST_CASE("a parked vehicle: contact forces equal the axle loads and the deck deflection the static one") {
+  const Deck d = vbi_deck(beam(half_car + "<vehicle id=\"car\" type=\"hc\" from=\"0\" to=\"20\" speed=\"0\" start=\"4.6\"/>\n",
+                               "<transient dt=\"0.002\" n_steps=\"300\"/><vbi initial=\"static\"/>"));
+  const Result r = run(d);
+  // Static reference: the axle loads at x = 5.8 and 2.8 m, through the same shape functions.
+  const DofMap map(*d.model);
+  const auto& prob = *d.model->find_extension<VbiProblem>();
+  const auto static_peak = crawl_static_peaks(*d.model, map, prob,
+                                              transient_settings(d, map, {}), {map.equation(10, Dof::uz)});
+  const double W1 = r.contacts[0].W, W2 = r.contacts[1].W;
+  CHECK_THAT(W1 + W2, WithinRel((800 + 60 + 70) * 9.81, 1e-12));
+  for (const auto& row : r.forces) {
+    CHECK_THAT(row[1], WithinRel(W1, 1e-9));
+    CHECK_THAT(row[2], WithinRel(W2, 1e-9));
+  }
+  for (const auto& row : r.mid) CHECK_THAT(row[1], WithinRel(static_peak[0], 1e-9));
+}
+
+TEST_CASE("the moving-force vehicle reproduces the kernel's moving force exactly") {
+  const std::string analysis = "<transient dt=\"0.001\" duration=\"0.6\"/><rayleigh zeta=\"0.02\" f1=\"4\" f2=\"40\"/>";
+  const Deck vbi = vbi_deck(beam("<moving_force id=\"mf\"><axle x=\"0\" force=\"1e4\"/><axle x=\"-3\" force=\"2e4\"/></moving_force>\n"
+                                 "<vehicle id=\"v\" type=\"mf\" from=\"0\" to=\"20\" speed=\"25\" start=\"-1\"/>\n",
+                                 analysis));
+  const Deck kernel = vbi_deck(beam("<moving_load id=\"m\" from=\"0\" to=\"20\" speed=\"25\" start=\"-1\">"
+                                    "<axle offset=\"0\" force=\"1e4\"/><axle offset=\"-3\" force=\"2e4\"/></moving_load>\n",
+                                    analysis));
+  const Result a = run(vbi);
+  const DofMap map(*kernel.model);
+  const RayleighDamping rd = resolve_rayleigh(kernel, map);
+  auto recs = make_recorders(kernel, map, rd);
+  std::vector<StepObserver*> obs{recs[0].get()};
+  run_transient(*kernel.model, map, transient_settings(kernel, map, rd), obs);
+  CHECK(max_abs_difference(a.mid, recs[0]->rows()) <= 1e-12 * max_abs(a.mid));
+}
+
+TEST_CASE("a moving-mass vehicle matches the kernel's moving mass, and stiff vehicles tend to it") {
+  // Monolithic coupling: a mass heavier than the beam's modal mass makes the iteration on the
+  // contact forces diverge (the added-mass effect of partitioned schemes).
+  const std::string analysis = "<transient dt=\"0.001\" duration=\"5\"/><vbi coupling=\"monolithic\"/>";
+  // Slowly (2 m/s), since the moving-mass model keeps only the deck's acceleration under the
+  // mass (N a) and neglects the convective accelerations of the moving contact point, which a
+  // wheel on a tyre does feel since it follows the deflected deck z_c(t) = N(s(t)) u(t).
+  const std::string lane = "from=\"0\" to=\"20\" speed=\"2\" start=\"0\"";
+  const Deck kernel = vbi_deck(beam("<moving_load id=\"m\" " + lane + " mass=\"2000\"/>\n", analysis));
+  const DofMap map(*kernel.model);
+  auto recs = make_recorders(kernel, map, {});
+  std::vector<StepObserver*> obs{recs[0].get()};
+  run_transient(*kernel.model, map, transient_settings(kernel, map, {}), obs);
+  const auto& reference = recs[0]->rows();
+
+  const Deck mass = vbi_deck(beam("<moving_mass id=\"mm\"><axle mass=\"2000\"/></moving_mass>\n<vehicle id=\"v\" type=\"mm\" " +
+                                  lane + "/>\n", analysis));
+  CHECK(max_abs_difference(run(mass).mid, reference) <= 1e-9 * max_abs(reference));
+
+  // A quarter car of the same total mass with ever stiffer springs and a light wheel; its own
+  // vibration, far above what the step resolves, is damped critically so that the trapezoidal
+  // rule does not keep it ringing. It converges as the springs stiffen, to within 2 % of the
+  // moving mass (the convective terms: the contact force runs about 1 % below).
+  std::vector<std::vector<std::vector<double>>> cars;
+  for (double k : {1e7, 1e8, 1e9, 1e10}) {
+    const std::string c = test::num(2 * std::sqrt(k * 10));
+    const Deck car = vbi_deck(beam("<quarter_car id=\"q\" body_mass=\"1990\" wheel_mass=\"10\" ks=\"" + test::num(k) +
+                                   "\" cs=\"" + c + "\" kt=\"" + test::num(k) + "\" ct=\"" + c + "\"/>\n<vehicle id=\"v\" type=\"q\" " +
+                                   lane + "/>\n", analysis));
+    cars.push_back(run(car).mid);
+  }
+  const double peak = max_abs(reference);
+  const double d1 = max_abs_difference(cars[0], cars[1]) / peak, d2 = max_abs_difference(cars[1], cars[2]) / peak,
+               d3 = max_abs_difference(cars[2], cars[3]) / peak;
+  INFO("changes with stiffness " << d1 << " " << d2 << " " << d3 << "; against the moving mass "
+                                 << max_abs_difference(cars[3], reference) / peak);
+  CHECK(d2 < d1);
+  CHECK(d3 < 0.2 * d2);
+  CHECK(max_abs_difference(cars[3], reference) < 0.02 * peak);
+}
+
+TEST_CASE("iterative and monolithic coupling agree on the lab crossing with a rough road") {
+  auto deck = [](const std::string& coupling) {
+    std::ifstream in(test::source_path("examples/seed-lab/lab-crossing.xml"));
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    // A rough road, a shorter run, and the coupling under test.
+    replace(text, "<vehicle id=\"car\"", "<road id=\"r\" type=\"iso8608\" class=\"C\" seed=\"7\"/>\n<vehicle road=\"r\" id=\"car\"");
+    replace(text, "duration=\"4.5\"", "duration=\"2.0\"");
+    replace(text, "coupling=\"iterative\" tolerance=\"1e-8\"", "coupling=\"" + coupling + "\" tolerance=\"1e-12\"");
+    return read_deck_text(test::source_path("examples/seed-lab/lab-crossing.xml"), text, registries());
+  };
+  const Result it = run(deck("iterative")), mono = run(deck("monolithic"));
+  CHECK(it.stats.unconverged_steps == 0);
+  CHECK(max_abs_difference(it.mid, mono.mid) <= 1e-6 * max_abs(mono.mid));
+  CHECK(max_abs_difference(it.forces, mono.forces) <= 1e-6 * max_abs(mono.forces));
+  CHECK(max_abs_difference(it.vehicle, mono.vehicle) <= 1e-6 * max_abs(mono.vehicle));
+}
+
+TEST_CASE("both couplings converge at second order in dt") {
+  for (const char* coupling : {"iterative", "monolithic"}) {
+    // Second order shows where the motion is smooth and every excited mode is resolved. A load
+    // crossing a node has a kink in time (its share moves to the next element's shape
+    // functions), and a moving point load excites high beam modes that no step resolves and the
+    // trapezoidal rule does not damp; either lowers the observed order of any FE moving-load
+    // run (about 1.5 for the kernel's moving force). So the vehicle starts in static
+    // equilibrium on the beam, its axles roll inside one element each (5.05 -> 5.45 m,
+    // 2.05 -> 2.45 m), and Rayleigh damping quiets the high modes (with it the kernel's moving
+    // force shows ratios 3.9 and 4.1).
+    std::vector<std::vector<double>> runs;
+    for (int refine : {1, 2, 4, 8}) {
+      const double dt = 0.002 / refine;
+      const Deck d = vbi_deck(beam(half_car + "<vehicle id=\"car\" type=\"hc\" from=\"0\" to=\"20\" speed=\"1\" start=\"3.85\"/>\n",
+                                   "<transient dt=\"" + test::num(dt) + "\" duration=\"0.4\"/><rayleigh zeta=\"0.02\" f1=\"4\" f2=\"40\"/>"
+                                   "<vbi initial=\"static\" coupling=\"" +
+                                       std::string(coupling) + "\" tolerance=\"1e-12\"/>"));
+      std::vector<double> u;
+      const auto rows = run(d).mid;
+      for (std::size_t i = 0; i < rows.size(); i += static_cast<std::size_t>(refine)) u.push_back(rows[i][1]);
+      runs.push_back(u);
+    }
+    auto difference = [&](std::size_t a, std::size_t b) {
+      double worst = 0;
+      for (std::size_t i = 0; i < runs[a].size(); ++i) worst = std::max(worst, std::abs(runs[a][i] - runs[b][i]));
+      return worst;
+    };
+    const double r1 = difference(0, 1) / difference(1, 2), r2 = difference(1, 2) / difference(2, 3);
+    INFO(coupling << ": error ratios " << r1 << ", " << r2 << "; differences " << difference(0, 1) << " " << difference(1, 2) << " " << difference(2, 3) << " of " << runs[3].back());
+    CHECK_THAT(r1, WithinAbs(4.0, 0.5));
+    CHECK_THAT(r2, WithinAbs(4.0, 0.5));
+  }
+}
+
+TEST_CASE("a bump throws a wheel: forces never pull, lift-off and landing are reported") {
+  const auto dir = std::filesystem::temp_directory_path() / "trestle-vbi-bump";
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream f(dir / "bump.csv");
+    f << "x_m,r_m\n-10,0\n2.0,0\n2.05,0.04\n2.25,0.04\n2.3,0\n30,0\n";  // a 4 cm block with 5 cm ramps
+  }
+  const std::string text =
+      beam("<road id=\"bump\" type=\"csv\" file=\"bump.csv\"/>\n<quarter_car id=\"q\" body_mass=\"400\" wheel_mass=\"50\" "
+           "ks=\"2e4\" cs=\"1e3\" kt=\"2e5\" ct=\"0\"/>\n<vehicle id=\"v\" type=\"q\" from=\"0\" to=\"20\" speed=\"20\" start=\"0\" road=\"bump\"/>\n",
+           "<transient dt=\"0.0002\" duration=\"0.45\"/><vbi tolerance=\"1e-10\"/>");
+  const Deck d = read_deck_text((dir / "deck.xml").string(), text, registries());
+  const Result r = run(d);
+  double lowest = 1e30;
+  for (const auto& row : r.forces) lowest = std::min(lowest, row[1]);
+  CHECK(lowest >= 0.0);
+  CHECK(lowest == 0.0);  // it did leave the deck
+  CHECK(r.contacts[0].lift_offs >= 1);
+  CHECK(r.contacts[0].landings >= 1);
+  // Energy sensible on landing: the vehicle's largest displacement stays of the bump's order.
+  double biggest = 0;
+  for (const auto& row : r.vehicle) biggest = std::max(biggest, std::abs(row[1]));
+  CHECK(biggest < 0.1);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("the same roughness seed gives identical results; another seed does not") {
+  auto result = [&](int seed) {
+    return run(vbi_deck(beam("<road id=\"r\" type=\"iso8608\" class=\"B\" seed=\"" + std::to_string(seed) + "\"/>\n" + half_car +
+                             "<vehicle id=\"car\" type=\"hc\" from=\"0\" to=\"20\" speed=\"15\" start=\"-3\" road=\"r\"/>\n",
+                             "<transient dt=\"0.001\" duration=\"0.5\"/>")));
+  };
+  const Result a = result(3), b = result(3), c = result(4);
+  CHECK(a.mid == b.mid);  // bit for bit
+  CHECK(a.forces == b.forces);
+  CHECK_FALSE(a.forces == c.forces);
+}
+
+TEST_CASE("vehicle deck errors name the place") {
+  CHECK_THROWS_WITH(vbi_deck(beam("<vehicle id=\"v\" type=\"nope\" from=\"0\" to=\"20\" speed=\"1\"/>\n", "")),
+                    Contains("vbi.xml:") && Contains("no vehicle type 'nope'"));
+  CHECK_THROWS_WITH(vbi_deck(beam(half_car + "<vehicle id=\"v\" type=\"hc\" speed=\"1\"/>\n", "")),
+                    Contains("give either from and to"));
+  CHECK_THROWS_WITH(vbi_deck(beam("<half_car id=\"h\" body_mass=\"1\" pitch_inertia=\"1\"><axle x=\"1\" ks=\"1\" wheel_mass=\"1\" kt=\"1\"/></half_car>\n", "")),
+                    Contains("needs at least 2 <axle>"));
+  CHECK_THROWS_WITH(vbi_deck(beam(half_car + "<vehicle id=\"v\" type=\"hc\" from=\"0\" to=\"20\" speed=\"1\" road=\"x\"/>\n", "")),
+                    Contains("no road with id 'x'"));
+}
+
+TEST_CASE("a quarter car parked at midspan equals the same springs and masses built in the kernel") {
+  // The vehicle starts in its static equilibrium on an undeflected beam at rest. In the kernel
+  // the body and wheel are point masses on springs attached to midspan node 10, loaded by their
+  // weights and starting where that equilibrium puts them.
+  const double u_w = -(80 + 900) * 9.81 / 6e5, u_b = u_w - 900 * 9.81 / 5e4;
+  const std::string analysis = "<transient dt=\"0.001\" duration=\"0.5\"/>";
+  const std::string kernel_analysis = "<transient dt=\"0.001\" duration=\"0.5\"><initial_displacement node=\"w\" dof=\"uz\" value=\"" +
+                                      test::num(u_w) + "\"/><initial_displacement node=\"b\" dof=\"uz\" value=\"" + test::num(u_b) +
+                                      "\"/></transient>";
+  const Deck vbi = vbi_deck(beam("<quarter_car id=\"q\" body_mass=\"900\" wheel_mass=\"80\" ks=\"5e4\" cs=\"1500\" kt=\"6e5\" ct=\"300\"/>\n"
+                                 "<vehicle id=\"v\" type=\"q\" from=\"0\" to=\"20\" speed=\"0\" start=\"5\"/>\n",
+                                 analysis));
+  const Deck kernel = vbi_deck(beam(
+      "<node id=\"w\" x=\"5\"/><node id=\"b\" x=\"5\"/><fix node=\"w\" dofs=\"ux ry\"/><fix node=\"b\" dofs=\"ux ry\"/>\n"
+      "<spring id=\"tyre\" n1=\"10\" n2=\"w\" dof=\"uz\" k=\"6e5\" c=\"300\"/>\n"
+      "<spring id=\"susp\" n1=\"w\" n2=\"b\" dof=\"uz\" k=\"5e4\" c=\"1500\"/>\n"
+      "<point_mass id=\"mw\" node=\"w\" mass=\"80\"/><point_mass id=\"mb\" node=\"b\" mass=\"900\"/>\n"
+      "<nodal_load node=\"w\" fz=\"" + test::num(-80 * 9.81) + "\"/><nodal_load node=\"b\" fz=\"" + test::num(-900 * 9.81) + "\"/>\n",
+      kernel_analysis));
+  const Result a = run(vbi);
+  const DofMap map(*kernel.model);
+  auto recs = make_recorders(kernel, map, {});
+  std::vector<StepObserver*> obs{recs[0].get()};
+  run_transient(*kernel.model, map, transient_settings(kernel, map, {}), obs);
+  CHECK(max_abs_difference(a.mid, recs[0]->rows()) <= 1e-9 * max_abs(a.mid));
+}

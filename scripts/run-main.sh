@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
-# The main job: sets up, then runs the seed paper's lab plate (static and modal analysis),
-# printing Trestle's results beside the paper's Table 3 and writing CSV files to out/seed-lab/.
+# The main job: sets up, then runs the seed paper's lab model: the static and modal analysis of
+# the lab plate beside the paper's Table 3, then the lab vehicle's crossing at 1.0 m/s
+# (vehicle-bridge interaction). Results go to out/seed-lab/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
-deck=examples/seed-lab/lab-plate.xml
-build/apps/trestle static "$deck" --out out/seed-lab/static
-build/apps/trestle modal "$deck" --out out/seed-lab/modal
+build/apps/trestle static examples/seed-lab/lab-plate.xml --out out/seed-lab/static
+build/apps/trestle modal examples/seed-lab/lab-plate.xml --out out/seed-lab/modal
+build/apps/trestle run examples/seed-lab/lab-crossing.xml --out out/seed-lab/crossing
+echo
+echo "Results: out/seed-lab/static, out/seed-lab/modal, out/seed-lab/crossing (summary.md, CSV histories)"

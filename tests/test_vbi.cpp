@@ -335,3 +335,86 @@ TEST_CASE("a quarter car parked at midspan equals the same springs and masses bu
   run_transient(*kernel.model, map, transient_settings(kernel, map, {}), obs);
   CHECK(max_abs_difference(a.mid, recs[0]->rows()) <= 1e-9 * max_abs(a.mid));
 }
+
+TEST_CASE("Aitken relaxation makes the iteration converge where plain iteration diverges") {
+  // A moving mass heavier than the beam's modal mass: plain fixed-point iteration on the contact
+  // force diverges (added mass), and the run stops with the step and time.
+  auto deck = [](const std::string& vbi) {
+    return vbi_deck(beam("<moving_mass id=\"mm\"><axle mass=\"2000\"/></moving_mass>\n"
+                         "<vehicle id=\"v\" type=\"mm\" from=\"0\" to=\"20\" speed=\"20\" start=\"0\"/>\n",
+                         "<transient dt=\"0.0005\" duration=\"0.5\"/>" + vbi));
+  };
+  CHECK_THROWS_WITH(run(deck("<vbi tolerance=\"1e-8\" max_iterations=\"50\"/>")),
+                    Contains("coupling did not converge at step") && Contains(", t = ") && Contains("tolerance 1e-08"));
+  const Result aitken = run(deck("<vbi tolerance=\"1e-8\" max_iterations=\"50\" relaxation=\"aitken\" omega=\"0.3\"/>"));
+  const Result mono = run(deck("<vbi coupling=\"monolithic\"/>"));
+  CHECK(aitken.stats.unconverged_steps == 0);
+  CHECK(max_abs_difference(aitken.mid, mono.mid) <= 1e-6 * max_abs(mono.mid));
+}
+
+TEST_CASE("fixed under-relaxation reaches the same answer in more iterations") {
+  auto deck = [](const std::string& vbi) {
+    return vbi_deck(beam(half_car + "<vehicle id=\"car\" type=\"hc\" from=\"0\" to=\"20\" speed=\"15\" start=\"-2\"/>\n",
+                         "<transient dt=\"0.002\" duration=\"0.8\"/>" + vbi));
+  };
+  const Result plain = run(deck("<vbi tolerance=\"1e-11\"/>"));
+  const Result fixed = run(deck("<vbi tolerance=\"1e-11\" max_iterations=\"200\" relaxation=\"fixed\" omega=\"0.5\"/>"));
+  CHECK(fixed.stats.unconverged_steps == 0);
+  CHECK(fixed.stats.total_iterations > plain.stats.total_iterations);
+  CHECK(max_abs_difference(fixed.mid, plain.mid) <= 1e-8 * max_abs(plain.mid));
+}
+
+TEST_CASE("on_failure=warn goes on past a step that does not converge") {
+  const Result r = run(vbi_deck(beam(half_car + "<vehicle id=\"car\" type=\"hc\" from=\"0\" to=\"20\" speed=\"15\" start=\"-2\"/>\n",
+                                     "<transient dt=\"0.002\" duration=\"0.2\"/><vbi tolerance=\"1e-14\" max_iterations=\"1\" on_failure=\"warn\"/>")));
+  CHECK(r.stats.unconverged_steps > 0);
+  CHECK(r.mid.size() == 101);  // every step was taken and recorded
+}
+
+TEST_CASE("two vehicles on a grillage, opposite directions and lanes, superpose") {
+  // Moving forces on a linear bridge: the run with both vehicles is the sum of the runs with
+  // each, exactly. Exercises lane offsets, a backward vehicle, an accelerating one and the
+  // approach roads.
+  const std::string deck_head =
+      "<trestle version=\"1\"><model>\n<material id=\"s\" E=\"2.06e11\" nu=\"0.3\" density=\"7850\"/>\n"
+      "<grillage id=\"g\" length=\"12\" width=\"4\" n_lines=\"5\" n_div=\"24\" thickness=\"0.3\" material=\"s\">"
+      "<support x=\"0\" type=\"pin\"/><support x=\"12\" type=\"roller\"/></grillage>\n"
+      "<moving_force id=\"two\"><axle x=\"1.5\" y=\"0.8\" force=\"3e4\"/><axle x=\"1.5\" y=\"-0.8\" force=\"3e4\"/>"
+      "<axle x=\"-1.5\" y=\"0.8\" force=\"5e4\"/><axle x=\"-1.5\" y=\"-0.8\" force=\"5e4\"/></moving_force>\n";
+  const std::string east = "<vehicle id=\"east\" type=\"two\" grillage=\"g\" offset=\"-0.9\" speed=\"12\" start=\"-3\"/>\n";
+  const std::string west =
+      "<vehicle id=\"west\" type=\"two\" grillage=\"g\" offset=\"1.0\" speed=\"6\" acceleration=\"4\" start=\"-2\" direction=\"backward\"/>\n";
+  const std::string tail = "</model><analysis><transient dt=\"0.002\" duration=\"1.0\"/></analysis>"
+                           "<recorders><node_history name=\"mid\" node=\"@6,0,0\" dofs=\"uz\"/></recorders></trestle>";
+  const Result both = run(vbi_deck(deck_head + east + west + tail));
+  const Result a = run(vbi_deck(deck_head + east + tail)), b = run(vbi_deck(deck_head + west + tail));
+  double worst = 0;
+  for (std::size_t i = 0; i < both.mid.size(); ++i) worst = std::max(worst, std::abs(both.mid[i][1] - a.mid[i][1] - b.mid[i][1]));
+  CHECK(max_abs(both.mid) > 0);
+  CHECK(worst <= 1e-12 * max_abs(both.mid));
+}
+
+TEST_CASE("the vehicle library's static axle loads are the stated ones") {
+  auto axle_loads = [](const std::string& file, const std::string& id) {
+    const Deck d = vbi_deck("<trestle version=\"1\"><model><include file=\"" + test::source_path("examples/vehicles/" + file) +
+                            "\"/></model></trestle>");
+    const VehicleModel& v = *d.model->find_extension<VbiProblem>()->vehicle_types.at(id);
+    std::vector<double> kn;  // the two wheels of an axle, summed, in kN
+    for (std::size_t k = 0; k + 1 < v.n_wheels(); k += 2) kn.push_back((v.static_load(k) + v.static_load(k + 1)) / 1000);
+    return kn;
+  };
+  const double t = 9.81;  // kN per tonne
+  const auto two = axle_loads("two-axle-truck.xml", "two-axle-truck");
+  CHECK_THAT(two[0], WithinRel(7.0 * t, 2e-3));
+  CHECK_THAT(two[1], WithinRel(11.5 * t, 2e-3));
+  const auto three = axle_loads("three-axle-truck.xml", "three-axle-truck");
+  CHECK_THAT(three[0], WithinRel(35.6, 2e-3));
+  CHECK_THAT(three[1], WithinRel(142.3, 2e-3));
+  CHECK_THAT(three[2], WithinRel(142.3, 2e-3));
+  const auto five = axle_loads("five-axle-tractor-semitrailer.xml", "five-axle-tractor-semitrailer");
+  CHECK_THAT(five[0], WithinRel(7.0 * t, 2e-3));
+  CHECK_THAT(five[1], WithinRel(11.5 * t, 2e-3));
+  // The one rigid body pitches a little under the tridem, sharing its 21.5 t unevenly by 0.2 %.
+  CHECK_THAT(five[2] + five[3] + five[4], WithinRel(21.5 * t, 2e-3));
+  for (int k = 2; k < 5; ++k) CHECK_THAT(five[static_cast<std::size_t>(k)], WithinRel(21.5 / 3 * t, 3e-3));
+}

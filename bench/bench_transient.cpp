@@ -83,18 +83,17 @@ void target_case() {
   s.n_steps = 2000;
   s.rayleigh = RayleighDamping::from_ratio(0.02, 2 * 3.14159 * 3, 2 * 3.14159 * 30);
 
-  // Bare per-step work: the same matrices, one solve and the three products a step.
+  // Bare per-step work: the same matrices, one solve and the products a step needs
+  // (M a, and C v + K u fused as K (u + beta v) + alpha M v).
   const SparseMatrix K = assemble(*model, map, MatrixKind::stiffness), M = assemble(*model, map, MatrixKind::mass);
-  const SparseMatrix C = SparseMatrix(s.rayleigh.alpha * M + s.rayleigh.beta * K);
-  SparseSystem sys(K, M, C);
+  SparseSystem sys(K, M, SparseMatrix(K.rows(), K.cols()), s.rayleigh);
   sys.factor_effective(1, 0.5 * dt, 0.25 * dt * dt);
   Eigen::VectorXd u = Eigen::VectorXd::Random(map.n_free()), v = u, a = u, rhs(u.size()), x(u.size());
   auto t0 = Clock::now();
   for (int k = 0; k < 2000; ++k) {
     rhs.setZero();
     sys.add_mass_times(a, -1, rhs);
-    sys.add_damping_times(v, -1, rhs);
-    sys.add_stiffness_times(u, -1, rhs);
+    sys.add_damping_stiffness_times(v, u, -1, rhs);
     sys.solve_effective(rhs, x);
     a = x * 1e-9;
   }

@@ -76,7 +76,14 @@ Eigen::MatrixXd Frame3d::interpolation(double xi) const {
   n(0, 6) = xi;
   n(1, 1) = h[0], n(1, 5) = h[1], n(1, 7) = h[2], n(1, 11) = h[3];
   n(2, 2) = h[0], n(2, 4) = -h[1], n(2, 8) = h[2], n(2, 10) = -h[3];
-  return rotation_.transpose() * n * transformation();
+  return to_global_rows(n);
+}
+
+// R' n T with T = diag(R, R, R, R), block by block: called for every wheel at every step.
+Eigen::MatrixXd Frame3d::to_global_rows(const Eigen::MatrixXd& n) const {
+  Eigen::MatrixXd out(3, 12);
+  for (int b = 0; b < 4; ++b) out.block<3, 3>(0, 3 * b) = rotation_.transpose() * n.block<3, 3>(0, 3 * b) * rotation_;
+  return out;
 }
 
 Eigen::MatrixXd Frame3d::interpolation_slope(double xi) const {
@@ -86,7 +93,7 @@ Eigen::MatrixXd Frame3d::interpolation_slope(double xi) const {
   n(0, 6) = 1 / length_;
   n(1, 1) = h[0], n(1, 5) = h[1], n(1, 7) = h[2], n(1, 11) = h[3];
   n(2, 2) = h[0], n(2, 4) = -h[1], n(2, 8) = h[2], n(2, 10) = -h[3];
-  return rotation_.transpose() * n * transformation();
+  return to_global_rows(n);
 }
 
 Eigen::VectorXd Frame3d::local_end_forces(const Eigen::VectorXd& u) const {

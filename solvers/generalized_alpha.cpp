@@ -65,9 +65,8 @@ const Eigen::VectorXd& GeneralizedAlpha::step_rhs(const Eigen::VectorXd& f_next)
   rhs_ = (1 - af) * f_next + af * s.f;
   if (am != 0) sys_.add_mass_times(s.a, -am, rhs_);
   tmp_ = (1 - af) * v_pred_ + af * s.v;
-  sys_.add_damping_times(tmp_, -1, rhs_);
-  tmp_ = (1 - af) * u_pred_ + af * s.u;
-  sys_.add_stiffness_times(tmp_, -1, rhs_);
+  tmp2_ = (1 - af) * u_pred_ + af * s.u;
+  sys_.add_damping_stiffness_times(tmp_, tmp2_, -1, rhs_);
   return rhs_;
 }
 

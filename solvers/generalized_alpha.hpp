@@ -67,7 +67,7 @@ class GeneralizedAlpha {
   double dt_;
   IntegratorParameters p_;
   DynamicState state_, trial_;
-  Eigen::VectorXd u_pred_, v_pred_, rhs_, tmp_;
+  Eigen::VectorXd u_pred_, v_pred_, rhs_, tmp_, tmp2_;
 };
 
 }  // namespace trestle

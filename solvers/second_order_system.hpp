@@ -15,6 +15,12 @@ class SecondOrderSystem {
   virtual void add_mass_times(const Eigen::VectorXd& x, double s, Eigen::VectorXd& y) const = 0;
   virtual void add_damping_times(const Eigen::VectorXd& x, double s, Eigen::VectorXd& y) const = 0;
   virtual void add_stiffness_times(const Eigen::VectorXd& x, double s, Eigen::VectorXd& y) const = 0;
+  // y += s (C v + K u): one call so that a system can fuse the products.
+  virtual void add_damping_stiffness_times(const Eigen::VectorXd& v, const Eigen::VectorXd& u, double s,
+                                           Eigen::VectorXd& y) const {
+    add_damping_times(v, s, y);
+    add_stiffness_times(u, s, y);
+  }
   // Prepares solves with the effective matrix cm M + cc C + ck K. Integrators call it once for
   // a constant time step, so a linear system factors once per run.
   virtual void factor_effective(double cm, double cc, double ck) = 0;

@@ -4,8 +4,8 @@
 
 namespace trestle {
 
-SparseSystem::SparseSystem(SparseMatrix K, SparseMatrix M, SparseMatrix C)
-    : K_(std::move(K)), M_(std::move(M)), C_(std::move(C)), has_damping_(C_.nonZeros() > 0) {}
+SparseSystem::SparseSystem(SparseMatrix K, SparseMatrix M, SparseMatrix C, RayleighDamping rayleigh)
+    : K_(std::move(K)), M_(std::move(M)), C_(std::move(C)), rayleigh_(rayleigh), has_damping_(C_.nonZeros() > 0) {}
 
 void SparseSystem::add_mass_times(const Eigen::VectorXd& x, double s, Eigen::VectorXd& y) const {
   y.noalias() += s * (M_ * x);
@@ -18,6 +18,16 @@ void SparseSystem::add_mass_times(const Eigen::VectorXd& x, double s, Eigen::Vec
 
 void SparseSystem::add_damping_times(const Eigen::VectorXd& x, double s, Eigen::VectorXd& y) const {
   if (has_damping_) y.noalias() += s * (C_ * x);
+  if (rayleigh_.alpha != 0) y.noalias() += (s * rayleigh_.alpha) * (M_ * x);
+  if (rayleigh_.beta != 0) y.noalias() += (s * rayleigh_.beta) * (K_ * x);
+}
+
+void SparseSystem::add_damping_stiffness_times(const Eigen::VectorXd& v, const Eigen::VectorXd& u, double s,
+                                               Eigen::VectorXd& y) const {
+  if (has_damping_) y.noalias() += s * (C_ * v);
+  if (rayleigh_.alpha != 0) y.noalias() += (s * rayleigh_.alpha) * (M_ * v);
+  work_ = u + rayleigh_.beta * v;
+  y.noalias() += s * (K_ * work_);
 }
 
 void SparseSystem::add_stiffness_times(const Eigen::VectorXd& x, double s, Eigen::VectorXd& y) const {
@@ -26,8 +36,9 @@ void SparseSystem::add_stiffness_times(const Eigen::VectorXd& x, double s, Eigen
 
 void SparseSystem::factor_effective(double cm, double cc, double ck) {
   cm_ = cm, cc_ = cc, ck_ = ck;
-  SparseMatrix A = ck * K_;
-  if (cm != 0) A += cm * M_;
+  // cm M + cc (C + alpha M + beta K) + ck K
+  SparseMatrix A = (ck + cc * rayleigh_.beta) * K_;
+  if (cm != 0 || cc * rayleigh_.alpha != 0) A += (cm + cc * rayleigh_.alpha) * M_;
   if (cc != 0 && has_damping_) A += cc * C_;
   A.makeCompressed();
   factor_.factor(A);

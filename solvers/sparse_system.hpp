@@ -8,18 +8,23 @@
 #include "core/assembly.hpp"
 #include "core/transient_loads.hpp"
 #include "solvers/cholmod_factor.hpp"
+#include "solvers/rayleigh.hpp"
 #include "solvers/second_order_system.hpp"
 
 namespace trestle {
 
 class SparseSystem final : public SecondOrderSystem {
  public:
-  SparseSystem(SparseMatrix K, SparseMatrix M, SparseMatrix C);
+  // C holds the elements' dashpots; Rayleigh damping alpha M + beta K is kept apart so that
+  // C v + K u costs one product with K: K (u + beta v) + alpha M v + C v.
+  SparseSystem(SparseMatrix K, SparseMatrix M, SparseMatrix C, RayleighDamping rayleigh = {});
 
   Eigen::Index size() const override { return K_.rows(); }
   void add_mass_times(const Eigen::VectorXd& x, double s, Eigen::VectorXd& y) const override;
   void add_damping_times(const Eigen::VectorXd& x, double s, Eigen::VectorXd& y) const override;
   void add_stiffness_times(const Eigen::VectorXd& x, double s, Eigen::VectorXd& y) const override;
+  void add_damping_stiffness_times(const Eigen::VectorXd& v, const Eigen::VectorXd& u, double s,
+                                   Eigen::VectorXd& y) const override;
   void factor_effective(double cm, double cc, double ck) override;
   void solve_effective(const Eigen::VectorXd& b, Eigen::VectorXd& x) const override;
 
@@ -35,7 +40,9 @@ class SparseSystem final : public SecondOrderSystem {
 
  private:
   SparseMatrix K_, M_, C_;
-  bool has_damping_;
+  RayleighDamping rayleigh_;
+  bool has_damping_;  // element dashpots
+  mutable Eigen::VectorXd work_;
   CholmodFactor factor_;
   double cm_ = 0, cc_ = 0, ck_ = 0;
   std::vector<AttachedMass> attached_;

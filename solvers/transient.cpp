@@ -109,8 +109,7 @@ TransientStats run_direct(const Model& model, const DofMap& map, const Transient
   SparseMatrix K = assemble(model, map, MatrixKind::stiffness);
   SparseMatrix M = assemble(model, map, MatrixKind::mass);
   SparseMatrix C = assemble(model, map, MatrixKind::damping);
-  if (s.rayleigh.any()) C = SparseMatrix(C + s.rayleigh.alpha * M + s.rayleigh.beta * K);
-  SparseSystem sys(std::move(K), std::move(M), std::move(C));
+  SparseSystem sys(std::move(K), std::move(M), std::move(C), s.rayleigh);
   const TransientLoads loads(model, map, s.gravity);
   const auto n = sys.size();
 

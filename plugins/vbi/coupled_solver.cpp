@@ -55,8 +55,7 @@ CoupledRun::CoupledRun(const Model& model, const DofMap& map, const VbiProblem& 
     throw ModelError("moving masses of <moving_load> cannot be combined with vehicles; use a moving_mass vehicle type");
   SparseMatrix K = assemble(model, map, MatrixKind::stiffness), M = assemble(model, map, MatrixKind::mass);
   SparseMatrix C = assemble(model, map, MatrixKind::damping);
-  if (s.rayleigh.any()) C = SparseMatrix(C + s.rayleigh.alpha * M + s.rayleigh.beta * K);
-  bridge_ = std::make_unique<SparseSystem>(std::move(K), std::move(M), std::move(C));
+  bridge_ = std::make_unique<SparseSystem>(std::move(K), std::move(M), std::move(C), s.rayleigh);
   bridge_int_ = std::make_unique<GeneralizedAlpha>(*bridge_, s.dt, s.integrator);
   const auto n = static_cast<std::size_t>(map.n_free());
   influence_limit_ = std::max<std::size_t>(64, static_cast<std::size_t>(3e7) / std::max<std::size_t>(1, n));

@@ -1,0 +1,130 @@
+// Vehicle-bridge benchmark (issue targets in docs/performance.md):
+//  1. the seed's lab crossing (examples/seed-lab/lab-crossing.xml), iterative and monolithic;
+//  2. a 30 m five-girder grillage at a 0.25 m mesh (3,630 DOFs) crossed by the three-axle truck
+//     at 20 m/s, dt = 1 ms, 2,500 steps: both couplings, and the bridge alone under the same
+//     axle loads as moving forces.
+//
+//   build/bench/bench_vbi     (run from the source root)
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "core/dof_map.hpp"
+#include "elements/register_elements.hpp"
+#include "io/deck.hpp"
+#include "io/transient_setup.hpp"
+#include "plugins/vbi/coupled_solver.hpp"
+#include "plugins/vbi/register_vbi.hpp"
+
+using namespace trestle;
+
+namespace {
+
+Registries registries() {
+  Registries r;
+  register_core_items(r);
+  register_elements(r);
+  vbi::register_vbi(r);
+  return r;
+}
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot open " + path + " (run from the source root)");
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void replace(std::string& text, const std::string& what, const std::string& with) {
+  const auto at = text.find(what);
+  if (at == std::string::npos) throw std::runtime_error("bench deck edit failed: " + what);
+  text.replace(at, what.size(), with);
+}
+
+struct Timing {
+  double wall;
+  double iterations;
+  long solves;
+  double peak;
+};
+
+struct Peak final : StepObserver {
+  int eq;
+  double min = 0;
+  explicit Peak(int e) : eq(e) {}
+  void observe(const ResponseView& r) override { min = std::min(min, r.displacement(eq)); }
+};
+
+Timing run_vbi(const std::string& name, const std::string& text, const Registries& reg, const std::string& node) {
+  const Deck d = read_deck_text(name, text, reg);
+  const DofMap map(*d.model);
+  const TransientSettings s = transient_settings(d, map, resolve_rayleigh(d, map));
+  Peak peak(map.equation(d.model->node_index(node), Dof::uz));
+  StepObserver* obs[] = {&peak};
+  vbi::CoupledRun run(*d.model, map, *d.model->find_extension<vbi::VbiProblem>(), s);
+  const auto st = run.run(obs, {});
+  return {st.wall_seconds, static_cast<double>(st.total_iterations) / static_cast<double>(st.steps), st.bridge_solves, peak.min};
+}
+
+Timing run_bridge_alone(const std::string& name, const std::string& text, const Registries& reg, const std::string& node) {
+  const Deck d = read_deck_text(name, text, reg);
+  const DofMap map(*d.model);
+  const TransientSettings s = transient_settings(d, map, resolve_rayleigh(d, map));
+  Peak peak(map.equation(d.model->node_index(node), Dof::uz));
+  StepObserver* obs[] = {&peak};
+  const auto st = run_transient(*d.model, map, s, obs);
+  return {st.wall_seconds, 1, st.steps, peak.min};
+}
+
+void print(const char* what, const Timing& t, long steps) {
+  std::printf("  %-36s %8.3f s  %7.1f us/step  %5.2f iterations/step  %6ld bridge solves  peak %.4f mm\n", what, t.wall,
+              1e6 * t.wall / static_cast<double>(steps), t.iterations, t.solves, 1e3 * t.peak);
+}
+
+}  // namespace
+
+int main() {
+  const Registries reg = registries();
+  const std::string lab_path = "examples/seed-lab/lab-crossing.xml";
+  std::string lab = read(lab_path), lab_mono = lab;
+  replace(lab_mono, "coupling=\"iterative\"", "coupling=\"monolithic\"");
+  std::printf("Seed lab crossing (905 DOFs, 4,500 steps of 1 ms):\n");
+  print("iterative, tolerance 1e-8", run_vbi(lab_path, lab, reg, "@1.5,0,0"), 4500);
+  print("monolithic", run_vbi(lab_path, lab_mono, reg, "@1.5,0,0"), 4500);
+
+  // The highway case: girders of a concrete deck; the truck enters from the approach.
+  const std::string head =
+      "<trestle version=\"1\"><model>\n<material id=\"c\" E=\"3.45e10\" nu=\"0.2\" density=\"2500\"/>\n"
+      "<section id=\"girder\" A=\"0.6\" Iy=\"0.2\" Iz=\"0.05\" J=\"0.02\"/>\n"
+      "<section id=\"slab\" A=\"0.05\" Iy=\"1e-4\" Iz=\"0.01\" J=\"2e-4\"/>\n"
+      "<grillage id=\"deck\" length=\"30\" width=\"10\" n_lines=\"5\" n_div=\"120\" material=\"c\" "
+      "longitudinal_section=\"girder\" transverse_section=\"slab\">"
+      "<support x=\"0\" type=\"pin\"/><support x=\"30\" type=\"roller\"/></grillage>\n";
+  const std::string tail = "</model><analysis><transient dt=\"0.001\" n_steps=\"2500\"/>"
+                           "<rayleigh zeta=\"0.02\" mode1=\"1\" mode2=\"3\"/>VBI</analysis></trestle>";
+  std::string truck = read("examples/vehicles/three-axle-truck.xml");
+  truck = truck.substr(truck.find("<truck"), truck.find("</fragment>") - truck.find("<truck"));
+  const std::string vehicle = truck + "<vehicle id=\"t\" type=\"three-axle-truck\" grillage=\"deck\" offset=\"-1.75\" speed=\"20\" start=\"-6\"/>\n";
+  std::string iterative = head + vehicle + tail, monolithic = iterative;
+  replace(iterative, "VBI", "<vbi coupling=\"iterative\" tolerance=\"1e-8\"/>");
+  replace(monolithic, "VBI", "<vbi coupling=\"monolithic\"/>");
+  // The same static axle loads (35.6, 142.3, 142.3 kN in two wheel lines) as moving forces.
+  std::string forces = head;
+  for (double y : {-2.75, -0.75})
+    forces += "<moving_load id=\"w" + std::to_string(y) + "\" grillage=\"deck\" offset=\"" + std::to_string(y) +
+              "\" speed=\"20\" start=\"-6\"><axle offset=\"5.78\" force=\"17800\"/><axle offset=\"1.48\" force=\"71182\"/>"
+              "<axle offset=\"-2.82\" force=\"71122\"/></moving_load>\n";
+  forces += tail;
+  replace(forces, "VBI", "");
+  const std::string mid = "@15,-2.5,0";
+  std::printf("\nHighway case: 30 m five-girder grillage, 0.25 m mesh, three-axle truck at 20 m/s, 2,500 steps of 1 ms:\n");
+  const Timing it = run_vbi("highway.xml", iterative, reg, mid), mono = run_vbi("highway.xml", monolithic, reg, mid),
+               alone = run_bridge_alone("highway.xml", forces, reg, mid);
+  print("iterative, tolerance 1e-8", it, 2500);
+  print("monolithic", mono, 2500);
+  print("bridge alone, axle loads as forces", alone, 2500);
+  std::printf("  monolithic / bridge alone: %.2f\n", mono.wall / alone.wall);
+  return 0;
+}

@@ -20,11 +20,23 @@ bool contributes(const Element& e, MatrixKind kind) {
 }
 
 // Sums element entries whose row DOF maps through row_index and column DOF through col_index
-// (each returns -1 for DOFs outside the block).
+// (each returns -1 for DOFs outside the block). Triplets are summed in chunks so that their
+// list, not the matrix, never dominates memory: a large deck has some 150 element entries per
+// stored nonzero.
 template <class RowIndex, class ColIndex>
 SparseMatrix assemble_block(const Model& model, MatrixKind kind, Eigen::Index rows, Eigen::Index cols,
                             RowIndex row_index, ColIndex col_index) {
+  constexpr std::size_t chunk = 1u << 18;
   std::vector<Eigen::Triplet<double, int>> triplets;
+  triplets.reserve(chunk);
+  SparseMatrix m(rows, cols);
+  auto flush = [&] {
+    if (triplets.empty()) return;
+    SparseMatrix part(rows, cols);
+    part.setFromTriplets(triplets.begin(), triplets.end());
+    m = m.nonZeros() ? SparseMatrix(m + part) : std::move(part);
+    triplets.clear();
+  };
   std::vector<int> r, c;
   for (const auto& e : model.elements()) {
     if (!contributes(*e, kind)) continue;
@@ -43,9 +55,9 @@ SparseMatrix assemble_block(const Model& model, MatrixKind kind, Eigen::Index ro
         if (r[i] >= 0 && v != 0.0) triplets.emplace_back(r[i], c[j], v);
       }
     }
+    if (triplets.size() >= chunk) flush();
   }
-  SparseMatrix m(rows, cols);
-  m.setFromTriplets(triplets.begin(), triplets.end());
+  flush();
   m.makeCompressed();
   return m;
 }

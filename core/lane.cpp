@@ -24,6 +24,7 @@ class ElementChain {
   };
   void add(const Element* e, const Vec3& a, const Vec3& b, bool reversed) {
     const double L = (vec(b) - vec(a)).norm();
+    if (!(L > 0)) throw ModelError("a lane runs through an element of zero length");
     segments_.push_back({e, length_, L, reversed, vec(a), vec(b)});
     length_ += L;
   }
@@ -46,7 +47,6 @@ class ElementChain {
     const Eigen::Vector3d p = g.a + (g.b - g.a) * ((s - g.s0) / g.length);
     return {p[0], p[1], p[2]};
   }
-  bool empty() const { return segments_.empty(); }
 
  private:
   std::vector<Segment> segments_;
@@ -98,6 +98,7 @@ class GrillageLane final : public Lane {
 };
 
 ElementChain chain_of(const Model& model, const std::vector<const Element*>& members) {
+  if (members.empty()) throw ModelError("a grillage line has no members");
   ElementChain c;
   for (const Element* e : members) {
     const auto& n = model.nodes();

@@ -31,13 +31,12 @@ void add_dof(const DofMap& map, std::size_t node, Dof dof, double v, SparseLoad&
 }
 }  // namespace
 
-void TransientLoads::add_point_force(const DeckPoint& p, double force_down, SparseLoad& out) const {
+void add_deck_point_force(const DofMap& map, const DeckPoint& p, double force_down, SparseLoad& out) {
   for (const auto& part : p.parts) {
-    // Work-equivalent nodal loads N' F of a vertical force.
     const Eigen::MatrixXd N = part.element->interpolation(part.xi);
     const Eigen::VectorXd f = N.row(2).transpose() * (-force_down * part.weight);
     const auto& dofs = part.element->dofs();
-    for (std::size_t i = 0; i < dofs.size(); ++i) add_dof(map_, dofs[i].node, dofs[i].dof, f[static_cast<Eigen::Index>(i)], out);
+    for (std::size_t i = 0; i < dofs.size(); ++i) add_dof(map, dofs[i].node, dofs[i].dof, f[static_cast<Eigen::Index>(i)], out);
   }
 }
 
@@ -51,7 +50,7 @@ void TransientLoads::evaluate(double t, SparseLoad& out) const {
       m->lane().locate(m->axle_position(k, t), p);
       if (!p.on_deck()) continue;
       const Axle& a = m->axles()[k];
-      add_point_force(p, a.force + a.mass * gravity_, out);
+      add_deck_point_force(map_, p, a.force + a.mass * gravity_, out);
     }
 }
 

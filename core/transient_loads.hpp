@@ -29,6 +29,10 @@ struct AttachedMass {
   std::vector<double> shape;  // vertical displacement of the point per unit of each eq
 };
 
+// Adds the work-equivalent nodal loads N' F of a downward force at a deck point (free DOFs and,
+// for a point over a support, fixed ones).
+void add_deck_point_force(const DofMap& map, const DeckPoint& point, double force_down, SparseLoad& out);
+
 class TransientLoads {
  public:
   TransientLoads(const Model& model, const DofMap& map, double gravity = 9.81);
@@ -41,7 +45,6 @@ class TransientLoads {
   void evaluate_case(const std::string& load_case, SparseLoad& out) const;
 
  private:
-  void add_point_force(const DeckPoint& p, double force_down, SparseLoad& out) const;
   void point_shape(const DeckPoint& p, AttachedMass& m) const;
   const Model& model_;
   const DofMap& map_;

@@ -69,6 +69,12 @@ void check(const GrillageSpec& spec) {
   if (sections && !(spec.longitudinal && spec.transverse))
     fail("explicit sections need both longitudinal_section and transverse_section");
   const double x0 = spec.origin[0];
+  for (double x : spec.extra_stations)
+    if (x < x0 - 1e-9 * spec.length || x > x0 + spec.length * (1 + 1e-9))
+      fail("station x = " + std::to_string(x) + " lies off the deck (x from " + std::to_string(x0) + " to " +
+           std::to_string(x0 + spec.length) + ")");
+  for (const Section* s : {spec.longitudinal, spec.edge, spec.transverse})
+    if (s && (s->Iz <= 0 || s->J <= 0)) fail("section '" + s->id + "' needs Iz > 0 and J > 0 for frame3d members");
   for (const auto& s : spec.supports)
     if (s.x < x0 - 1e-9 * spec.length || s.x > x0 + spec.length * (1 + 1e-9))
       throw InputError(s.where, "support at x = " + std::to_string(s.x) + " lies off grillage '" +

@@ -272,10 +272,12 @@ class XmlReader {
                const std::function<std::string()>& valid_names, std::vector<ItemInput>& out) {
     static const Schema schema = include_schema();
     const ItemInput inc = item(c, src, schema);
-    if (active_.empty()) active_.push_back(fs::weakly_canonical(src.path()).string());  // the deck itself
+    std::error_code ec;
+    if (active_.empty()) active_.push_back(fs::weakly_canonical(src.path(), ec).string());  // the deck itself
     const fs::path base = fs::path(src.path()).parent_path();
     const fs::path file = base / inc.params.text("file");
-    const std::string key = fs::weakly_canonical(file).string();
+    const std::string key = fs::weakly_canonical(file, ec).string();
+    if (ec) throw InputError(inc.params.where("file"), "cannot include '" + file.string() + "': " + ec.message());
     if (std::find(active_.begin(), active_.end(), key) != active_.end()) {
       std::string chain;
       for (const auto& f : active_) chain += fs::path(f).filename().string() + " -> ";

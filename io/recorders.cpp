@@ -104,8 +104,7 @@ std::vector<HistoryRecorder::Channel> reaction_channels(const RecorderSpec& r, c
           if (v.load->fixed_index[i] == row->fixed_index) s -= v.load->fixed_value[i];
       return s;
     };
-    out.push_back({model.nodes()[r.node].id + "_R" + std::string(dof_name(d)).substr(1),
-                   std::string(dof_force_unit(d)), f});
+    out.push_back({model.nodes()[r.node].id + "_reaction_" + std::string(dof_name(d)), std::string(dof_force_unit(d)), f});
   }
   return out;
 }
@@ -133,12 +132,11 @@ std::vector<HistoryRecorder::Channel> element_channels(const RecorderSpec& r, co
   static const std::vector<std::pair<const char*, const char*>> frame{{"N", "N"}, {"Vy", "N"}, {"Vz", "N"},
                                                                       {"T", "N*m"}, {"My", "N*m"}, {"Mz", "N*m"}};
   static const std::vector<std::pair<const char*, const char*>> beam2d{{"N", "N"}, {"V", "N"}, {"M", "N*m"}};
-  const auto& names = e.dofs().size() == 12 ? frame : e.dofs().size() == 6 && e.type() == "beam2d" ? beam2d
-                                                                                                    : frame;
+  if (e.type() != "frame3d" && e.type() != "beam2d")
+    throw InputError(r.where, "element_forces: " + std::string(e.type()) + " '" + e.id() + "' is not a beam (frame3d or beam2d)");
+  const auto& names = e.type() == "frame3d" ? frame : beam2d;
   std::vector<HistoryRecorder::Channel> out;
   const std::size_t per_end = names.size();
-  if (e.dofs().size() != 2 * per_end)
-    throw InputError(r.where, "element_forces: " + std::string(e.type()) + " '" + e.id() + "' is not a beam");
   for (std::size_t i = 0; i < e.dofs().size(); ++i) {
     const auto& [label, unit] = names[i % per_end];
     out.push_back({e.id() + "_" + label + std::to_string(i / per_end + 1), unit,

@@ -4,6 +4,7 @@
 // header). Built from the deck's <recorders>.
 
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -47,7 +48,8 @@ class HistoryRecorder final : public StepObserver {
   std::vector<std::vector<double>> rows_;
 };
 
-// Builds the deck's recorders. `rayleigh` enters the damping part of reactions.
+// Builds the deck's recorders. `rayleigh` enters the damping part of reactions. The recorders
+// refer to the deck's model (element force channels hold its elements): keep the deck alive.
 std::vector<std::unique_ptr<HistoryRecorder>> make_recorders(const Deck& deck, const DofMap& map,
                                                             const RayleighDamping& rayleigh);
 

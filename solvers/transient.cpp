@@ -165,8 +165,12 @@ TransientStats run_modal(const Model& model, const DofMap& map, const TransientS
     omega[k] = std::sqrt(modes.omega_squared[k]);
     zeta[k] = s.rayleigh.any() ? s.rayleigh.ratio(omega[k]) : 0.0;
   }
-  for (auto [mode, ratio] : s.modal_damping)
-    if (mode < m) zeta[mode] = ratio;
+  for (auto [mode, ratio] : s.modal_damping) {
+    if (mode >= m)
+      throw ModelError("modal damping is given for mode " + std::to_string(mode + 1) + ", but the modal method uses " +
+                       std::to_string(m) + " modes (n_modes)");
+    zeta[mode] = ratio;
+  }
   if (Cd.nonZeros() > 0)
     for (Eigen::Index k = 0; k < m; ++k) zeta[k] += phi.col(k).dot(Cd * phi.col(k)) / (2 * omega[k]);
   DiagonalSystem sys(2 * zeta.cwiseProduct(omega), omega.cwiseProduct(omega));
@@ -184,8 +188,12 @@ TransientStats run_modal(const Model& model, const DofMap& map, const TransientS
   // Modal coordinates of the initial state: q = Phi' M u (Phi is mass-normalised).
   const SparseMatrix M = assemble(model, map, MatrixKind::mass);
   Eigen::VectorXd q0 = phi.transpose() * (M * u0), dq0 = phi.transpose() * (M * v0);
-  if (s.initial.kind == InitialCondition::Kind::static_equilibrium && s.initial.load_case.empty())
-    q0 = p.cwiseQuotient(omega.cwiseProduct(omega));  // modal static equilibrium: no start-up transient
+  if (s.initial.kind == InitialCondition::Kind::static_equilibrium && s.initial.load_case.empty()) {
+    // Modal static equilibrium (no start-up transient), plus any given displacements.
+    Eigen::VectorXd given = Eigen::VectorXd::Zero(u0.size());
+    for (auto [eq, value] : s.initial.displacement) given[eq] += value;
+    q0 = p.cwiseQuotient(omega.cwiseProduct(omega)) + phi.transpose() * (M * given);
+  }
 
   GeneralizedAlpha integrator(sys, s.dt, s.integrator);
   integrator.initialize(s.t0, q0, dq0, p);

@@ -129,3 +129,44 @@ TEST_CASE("transient deck errors name the place") {
   CHECK_THROWS_WITH(test::deck(oscillator("<nodal_load node=\"a\" fz=\"1\" function=\"nope\"/>\n", "")),
                     Catch::Matchers::Contains("no time function with id 'nope'"));
 }
+
+TEST_CASE("modal method: initial static state plus a given displacement, and all modes equal direct") {
+  // A 2D beam of 6 elements under a constant load, starting in static equilibrium with an
+  // extra initial displacement. With every mode, modal superposition is the direct method.
+  std::string model = "<material id=\"s\" E=\"2e11\" nu=\"0.3\" density=\"7850\"/><section id=\"r\" A=\"0.02\" Iy=\"6.7e-5\"/>\n";
+  for (int i = 0; i <= 6; ++i) model += "<node id=\"" + std::to_string(i) + "\" x=\"" + std::to_string(i) + "\"/>\n";
+  for (int i = 0; i < 6; ++i)
+    model += "<beam2d id=\"e" + std::to_string(i) + "\" n1=\"" + std::to_string(i) + "\" n2=\"" + std::to_string(i + 1) +
+             "\" material=\"s\" section=\"r\"/>\n";
+  model += "<fix node=\"0\" dofs=\"ux uz\"/><fix node=\"6\" dofs=\"uz\"/><nodal_load node=\"2\" fz=\"-5e4\"/>\n";
+  auto deck = [&](const std::string& method) {
+    return "<trestle version=\"1\"><model dimension=\"2\">" + model +
+           "</model><analysis><transient dt=\"0.0005\" n_steps=\"400\" initial=\"static\" method=\"" + method +
+           "\" n_modes=\"18\"><initial_displacement node=\"3\" dof=\"uz\" value=\"-0.002\"/></transient></analysis>"
+           "<recorders><node_history name=\"u\" node=\"3\" dofs=\"uz\"/></recorders></trestle>";
+  };
+  // 6 elements, 2D: 21 DOFs less 3 fixed = 18 free; 18 modes are all of them.
+  const auto direct = run(deck("direct")), modal = run(deck("modal"));
+  REQUIRE(direct.size() == modal.size());
+  double worst = 0, peak = 0;
+  for (std::size_t i = 0; i < direct.size(); ++i) {
+    worst = std::max(worst, std::abs(direct[i][1] - modal[i][1]));
+    peak = std::max(peak, std::abs(direct[i][1]));
+  }
+  CHECK(worst <= 1e-9 * peak);
+}
+
+TEST_CASE("modal damping: a mode's given ratio sets its free decay") {
+  const double zeta = 0.05, u0 = 0.01, wd = omega * std::sqrt(1 - zeta * zeta);
+  const auto rows = run(oscillator("", "<transient dt=\"0.0002\" duration=\"1\" method=\"modal\" n_modes=\"1\">"
+                                       "<initial_displacement node=\"a\" dof=\"uz\" value=\"0.01\"/></transient>"
+                                       "<modal_damping mode=\"1\" zeta=\"0.05\"/>"));
+  double worst = 0;
+  for (const auto& r : rows)
+    worst = std::max(worst, std::abs(r[1] - u0 * std::exp(-zeta * omega * r[0]) *
+                                                (std::cos(wd * r[0]) + zeta * omega / wd * std::sin(wd * r[0]))));
+  CHECK(worst < 1e-4 * u0);
+  CHECK_THROWS_WITH(run(oscillator("", "<transient dt=\"0.001\" n_steps=\"2\" method=\"modal\" n_modes=\"1\"/>"
+                                       "<modal_damping mode=\"2\" zeta=\"0.05\"/>")),
+                    Catch::Matchers::Contains("modal damping is given for mode 2"));
+}

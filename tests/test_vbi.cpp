@@ -153,19 +153,21 @@ TEST_CASE("a parked vehicle: contact forces equal the axle loads and the deck de
 
 TEST_CASE("the moving-force vehicle reproduces the kernel's moving force exactly") {
   const std::string analysis = "<transient dt=\"0.001\" duration=\"0.6\"/><rayleigh zeta=\"0.02\" f1=\"4\" f2=\"40\"/>";
-  const Deck vbi = vbi_deck(beam("<moving_force id=\"mf\"><axle x=\"0\" force=\"1e4\"/><axle x=\"-3\" force=\"2e4\"/></moving_force>\n"
-                                 "<vehicle id=\"v\" type=\"mf\" from=\"0\" to=\"20\" speed=\"25\" start=\"-1\"/>\n",
-                                 analysis));
   const Deck kernel = vbi_deck(beam("<moving_load id=\"m\" from=\"0\" to=\"20\" speed=\"25\" start=\"-1\">"
                                     "<axle offset=\"0\" force=\"1e4\"/><axle offset=\"-3\" force=\"2e4\"/></moving_load>\n",
                                     analysis));
-  const Result a = run(vbi);
   const DofMap map(*kernel.model);
   const RayleighDamping rd = resolve_rayleigh(kernel, map);
   auto recs = make_recorders(kernel, map, rd);
   std::vector<StepObserver*> obs{recs[0].get()};
   run_transient(*kernel.model, map, transient_settings(kernel, map, rd), obs);
-  CHECK(max_abs_difference(a.mid, recs[0]->rows()) <= 1e-12 * max_abs(a.mid));
+  for (const char* coupling : {"iterative", "monolithic"}) {
+    const Deck vbi = vbi_deck(beam("<moving_force id=\"mf\"><axle x=\"0\" force=\"1e4\"/><axle x=\"-3\" force=\"2e4\"/></moving_force>\n"
+                                   "<vehicle id=\"v\" type=\"mf\" from=\"0\" to=\"20\" speed=\"25\" start=\"-1\"/>\n",
+                                   analysis + "<vbi coupling=\"" + coupling + "\"/>"));
+    INFO(coupling);
+    CHECK(max_abs_difference(run(vbi).mid, recs[0]->rows()) <= 1e-12 * max_abs(recs[0]->rows()));
+  }
 }
 
 TEST_CASE("a moving-mass vehicle matches the kernel's moving mass, and stiff vehicles tend to it") {
@@ -392,6 +394,27 @@ TEST_CASE("two vehicles on a grillage, opposite directions and lanes, superpose"
   for (std::size_t i = 0; i < both.mid.size(); ++i) worst = std::max(worst, std::abs(both.mid[i][1] - a.mid[i][1] - b.mid[i][1]));
   CHECK(max_abs(both.mid) > 0);
   CHECK(worst <= 1e-12 * max_abs(both.mid));
+
+  // And each vehicle alone is the kernel's moving loads on the lanes its wheels follow:
+  // forward at y = -0.9 -+ 0.8; backward (no acceleration here) at y = 1.0 -+ 0.8, its front
+  // axle the one nearer the lane's start.
+  const std::string kernel_east =
+      "<moving_load id=\"l\" grillage=\"g\" offset=\"-0.1\" speed=\"12\" start=\"-3\"><axle offset=\"1.5\" force=\"3e4\"/><axle offset=\"-1.5\" force=\"5e4\"/></moving_load>\n"
+      "<moving_load id=\"r\" grillage=\"g\" offset=\"-1.7\" speed=\"12\" start=\"-3\"><axle offset=\"1.5\" force=\"3e4\"/><axle offset=\"-1.5\" force=\"5e4\"/></moving_load>\n";
+  const std::string west_steady =
+      "<vehicle id=\"west\" type=\"two\" grillage=\"g\" offset=\"1.0\" speed=\"6\" start=\"-2\" direction=\"backward\"/>\n";
+  const std::string kernel_west =
+      "<moving_load id=\"l\" grillage=\"g\" offset=\"0.2\" speed=\"-6\" start=\"14\"><axle offset=\"-1.5\" force=\"3e4\"/><axle offset=\"1.5\" force=\"5e4\"/></moving_load>\n"
+      "<moving_load id=\"r\" grillage=\"g\" offset=\"1.8\" speed=\"-6\" start=\"14\"><axle offset=\"-1.5\" force=\"3e4\"/><axle offset=\"1.5\" force=\"5e4\"/></moving_load>\n";
+  for (const auto& [vehicle, loads] : {std::pair{east, kernel_east}, std::pair{west_steady, kernel_west}}) {
+    const Result v = run(vbi_deck(deck_head + vehicle + tail));
+    const Deck k = vbi_deck(deck_head + loads + tail);
+    const DofMap map(*k.model);
+    auto recs = make_recorders(k, map, {});
+    std::vector<StepObserver*> obs{recs[0].get()};
+    run_transient(*k.model, map, transient_settings(k, map, {}), obs);
+    CHECK(max_abs_difference(v.mid, recs[0]->rows()) <= 1e-12 * max_abs(v.mid));
+  }
 }
 
 TEST_CASE("the vehicle library's static axle loads are the stated ones") {

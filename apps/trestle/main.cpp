@@ -1,4 +1,4 @@
-// The trestle command-line program: check, static, modal and schema.
+// The trestle command-line program: check, static, modal, transient, run and schema.
 #include <CLI/CLI.hpp>
 
 #include <filesystem>

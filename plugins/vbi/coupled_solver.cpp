@@ -49,7 +49,7 @@ struct CoupledRun::VehicleRun {
 };
 
 CoupledRun::CoupledRun(const Model& model, const DofMap& map, const VbiProblem& problem, const TransientSettings& s)
-    : model_(model), map_(map), problem_(problem), settings_(s), coupling_(problem.coupling),
+    : map_(map), problem_(problem), settings_(s), coupling_(problem.coupling),
       other_loads_(model, map, CouplingSettings::gravity) {
   if (other_loads_.has_moving_masses())
     throw ModelError("moving masses of <moving_load> cannot be combined with vehicles; use a moving_mass vehicle type");
@@ -85,7 +85,6 @@ CoupledRun::CoupledRun(const Model& model, const DofMap& map, const VbiProblem& 
     }
     vehicles_.push_back(std::move(run));
   }
-  aitken_prev_residual_.assign(contacts_.size(), 0.0);
 }
 
 CoupledRun::~CoupledRun() = default;
@@ -106,6 +105,7 @@ void CoupledRun::update_kinematics(double t) {
     c.road_rate = road.slope(c.position) * c.rate;
     v.wheel_lanes[c.wheel]->locate(c.position, point);
     c.on_deck = point.on_deck();
+    c.point = point;
     c.eq.clear();
     c.n.clear();
     c.slope.clear();
@@ -227,7 +227,8 @@ void CoupledRun::vehicle_forces(std::size_t v, const std::vector<double>& P_hat,
 void CoupledRun::solve_iterative(const Eigen::VectorXd& rhs_b, const std::vector<double>& P_hat,
                                  const std::vector<double>& s) {
   const double w = 1 - settings_.integrator.alpha_f, bdt2 = settings_.integrator.beta * settings_.dt * settings_.dt;
-  std::vector<double> y, P(contacts_.size()), P_new(contacts_.size()), residual(contacts_.size());
+  std::vector<double> y, P(contacts_.size()), P_new(contacts_.size()), residual(contacts_.size()),
+      previous_residual(contacts_.size());
   deck_acceleration(bridge_int_->state().a, y);  // first guess: the deck as it was
   Eigen::VectorXd a_b, f, u_prev = bridge_int_->predicted_u() + bdt2 * bridge_int_->state().a;
   double omega = coupling_.omega;
@@ -242,15 +243,15 @@ void CoupledRun::solve_iterative(const Eigen::VectorXd& rhs_b, const std::vector
       if (coupling_.relaxation == CouplingSettings::Relaxation::aitken && it > 2) {
         double num = 0, den = 0;
         for (std::size_t k = 0; k < P.size(); ++k) {
-          const double d = residual[k] - aitken_prev_residual_[k];
-          num += aitken_prev_residual_[k] * d;
+          const double d = residual[k] - previous_residual[k];
+          num += previous_residual[k] * d;
           den += d * d;
         }
         if (den > 0) omega = std::clamp(-omega * num / den, 0.05, 1.0);
       }
       for (std::size_t k = 0; k < P.size(); ++k) P[k] += omega * residual[k];
     }
-    aitken_prev_residual_ = residual;
+    previous_residual = residual;
     f = rhs_b;
     for (std::size_t k = 0; k < contacts_.size(); ++k)
       for (std::size_t i = 0; i < contacts_[k].eq.size(); ++i) f[contacts_[k].eq[i]] -= w * contacts_[k].n[i] * P[k];
@@ -279,7 +280,7 @@ void CoupledRun::solve_monolithic(const Eigen::VectorXd& x0, const std::vector<d
   std::vector<Eigen::VectorXd> z(contacts_.size());
   for (std::size_t k = 0; k < contacts_.size(); ++k) {
     const Contact& c = contacts_[k];
-    if (c.eq.empty() || s[k] == 0) continue;
+    if (c.eq.empty()) continue;  // off the deck
     z[k] = Eigen::VectorXd::Zero(bridge_->size());
     for (std::size_t i = 0; i < c.eq.size(); ++i) z[k] += c.n[i] * influence(c.eq[i]);
   }
@@ -287,7 +288,8 @@ void CoupledRun::solve_monolithic(const Eigen::VectorXd& x0, const std::vector<d
   std::vector<double> y0(contacts_.size());
   deck_acceleration(x0, y0);
   Eigen::VectorXd P = Eigen::VectorXd::Zero(nc);
-  for (int pass = 0; pass <= nc + 1; ++pass) {
+  bool settled = false;
+  for (int pass = 0; pass <= nc + 1 && !settled; ++pass) {
     // Active rows: P_k + s_k w sum_l (G_kl + Ainv_kl) P_l = P_hat_k + s_k (y0_k - b_k); inactive: P_k = 0.
     Eigen::MatrixXd A = Eigen::MatrixXd::Identity(nc, nc);
     Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nc);
@@ -327,12 +329,13 @@ void CoupledRun::solve_monolithic(const Eigen::VectorXd& x0, const std::vector<d
       else if (!active[k] && trial > 0) active[k] = true, changed = true;
     }
     work_ = a_b;
-    if (!changed) break;
+    settled = !changed;
   }
-  for (std::size_t k = 0; k < contacts_.size(); ++k) contacts_[k].force = std::max(0.0, P[static_cast<Eigen::Index>(k)]);
+  // A wheel out of contact carries exactly 0; rigid contacts (moving masses) are bilateral.
+  for (std::size_t k = 0; k < contacts_.size(); ++k) contacts_[k].force = P[static_cast<Eigen::Index>(k)];
   report_.iterations = 1;
   report_.residual = 0;
-  report_.converged = true;
+  report_.converged = settled;  // the set of wheels in contact did not settle otherwise
 }
 
 void CoupledRun::initialize() {
@@ -391,32 +394,15 @@ void CoupledRun::initialize() {
 
 void CoupledRun::commit(long step, double t) {
   const double w = 1 - settings_.integrator.alpha_f;
-  // Bridge: the load that acted, for the next step's alpha_f term and for reactions.
-  other_loads_.evaluate(t, load_now_);
+  // Bridge: the load that acted, for the next step's alpha_f term and for the observers'
+  // reactions (load_now_ holds the other loads at t; the contact forces join it, those over a
+  // support going straight into it).
   Eigen::VectorXd f = f_other_;
   std::vector<double> P(contacts_.size());
   for (std::size_t k = 0; k < contacts_.size(); ++k) P[k] = contacts_[k].force;
   contact_load(P, f);
-  DeckPoint point;
-  for (const Contact& c : contacts_) {  // contact forces on supported DOFs go straight to the supports
-    if (!c.on_deck) continue;
-    const VehiclePlacement& v = problem_.vehicles[c.vehicle];
-    v.wheel_lanes[c.wheel]->locate(c.position, point);
-    for (const auto& part : point.parts) {
-      const Eigen::MatrixXd N = part.element->interpolation(part.xi);
-      const auto& dofs = part.element->dofs();
-      for (std::size_t i = 0; i < dofs.size(); ++i) {
-        const double value = -N(2, static_cast<Eigen::Index>(i)) * part.weight * c.force;
-        if (value == 0) continue;
-        if (int eq = map_.equation(dofs[i].node, dofs[i].dof); eq >= 0) {
-          load_now_.free_eq.push_back(eq), load_now_.free_value.push_back(value);
-        } else {
-          load_now_.fixed_index.push_back(map_.fixed_index(dofs[i].node, dofs[i].dof));
-          load_now_.fixed_value.push_back(value);
-        }
-      }
-    }
-  }
+  for (const Contact& c : contacts_)
+    if (c.on_deck) add_deck_point_force(map_, c.point, c.force, load_now_);
   const DynamicState& sb = bridge_int_->finish_step(work_, f);
   if (!sb.u.allFinite())
     throw SolverError("the bridge response became non-finite at step " + std::to_string(step) + ", t = " + std::to_string(t) + " s");
@@ -440,7 +426,6 @@ void CoupledRun::commit(long step, double t) {
     if (!c.in_contact && now) ++c.landings, events_.push_back({t, k, false});
     c.in_contact = now;
   }
-  f_other_.setZero();
 }
 
 CoupledStats CoupledRun::run(std::span<StepObserver* const> bridge_observers, std::span<VbiObserver* const> observers) {

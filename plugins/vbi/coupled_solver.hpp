@@ -5,7 +5,8 @@
 //   tyre:  P = W + kt (z_c - z_w) + ct (dz_c/dt - dz_w/dt),   z_c = z_bridge + r (seed eqs 3, 4)
 //   rigid: P = m g + m d2z_c/dt2   (a moving mass following the deck; road acceleration neglected)
 //   force: P = W
-// and P = 0 when the formula gives tension: the wheel has left the deck (the seed's step 3).
+// and, for a tyre, P = 0 when the formula gives tension: the wheel has left the deck (the
+// seed's step 3). A moving mass is held to the deck (bilateral), as in the kernel's model.
 // The bridge carries -P at the contact point through its elements' shape functions; a wheel
 // mass carries P - W (its weight is balanced in the static equilibrium the DOFs start from).
 //
@@ -18,6 +19,8 @@
 // plus a small dense system in the contact forces; lift-off changes the set of equations and
 // is iterated on. At convergence the two give the same result.
 
+#include <map>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -43,6 +46,7 @@ struct Contact {
   double position = 0;     // along its lane, m
   double road = 0, road_rate = 0;  // elevation and its time derivative under the wheel
   bool on_deck = false;
+  DeckPoint point;         // where on the deck (empty off it)
   std::vector<int> eq;     // bridge equations the deck point moves with ...
   std::vector<double> n;   // ... and its vertical displacement per unit of each
   std::vector<double> slope;  // ... and the slope of the deck line there, per unit of each
@@ -120,7 +124,6 @@ class CoupledRun {
   void initialize();
   void commit(long step, double t);
 
-  const Model& model_;
   const DofMap& map_;
   const VbiProblem& problem_;
   TransientSettings settings_;
@@ -137,7 +140,6 @@ class CoupledRun {
   std::map<int, Eigen::VectorXd> influence_;
   std::size_t influence_limit_;
   Eigen::VectorXd f_other_, work_;
-  std::vector<double> aitken_prev_residual_;
 };
 
 }  // namespace trestle::vbi

@@ -14,10 +14,8 @@ VbiProblem& problem(Model& m) { return m.extension<VbiProblem>(); }
 
 ParamSpec id_param() { return ParamSpec::text("id", "Name of the vehicle type, used by <vehicle type=...>."); }
 
-// Suspension and tyre of one wheel (or axle); `whose` names it in the docs.
-void add_wheel_params(Schema& s, bool with_position_y) {
-  s.add(ParamSpec::real("x", "m", "Position ahead of the body's centre of mass (negative: behind)."));
-  if (with_position_y) s.add(ParamSpec::real("y", "m", "Position to the left of the centre of mass (negative: right).").defaults_to("0"));
+// Suspension and tyre of one wheel (or axle).
+void add_suspension_params(Schema& s) {
   s.add(ParamSpec::real("ks", "N/m", "Suspension stiffness.").positive());
   s.add(ParamSpec::real("cs", "N*s/m", "Suspension damping.").defaults_to("0").non_negative());
   s.add(ParamSpec::real("wheel_mass", "kg", "Unsprung mass.").positive());
@@ -25,9 +23,17 @@ void add_wheel_params(Schema& s, bool with_position_y) {
   s.add(ParamSpec::real("ct", "N*s/m", "Tyre damping.").defaults_to("0").non_negative());
 }
 
+// Position and suspension of a wheel (or axle).
+void add_wheel_params(Schema& s, bool with_position_y) {
+  s.add(ParamSpec::real("x", "m", "Position ahead of the body's centre of mass (negative: behind)."));
+  if (with_position_y) s.add(ParamSpec::real("y", "m", "Position to the left of the centre of mass (negative: right).").defaults_to("0"));
+  add_suspension_params(s);
+}
+
+// `share` of the springs, dashpots and mass given (an axle's wheel takes half).
 WheelSpec wheel_from(const ParamValues& p, double share = 1.0) {
   WheelSpec w;
-  w.x = p.real("x");
+  w.x = p.real_or("x", 0.0);
   w.y = p.real_or("y", 0.0);
   w.suspension_k = share * p.real("ks");
   w.suspension_c = share * p.real("cs");
@@ -69,19 +75,13 @@ VehicleSpec body_spec(const ItemInput& in, const char* name, bool pitch, bool ro
 Schema quarter_car_schema() {
   Schema s("quarter_car", "Vehicle type: a body mass on one suspended wheel (2 DOFs: body bounce, wheel hop).");
   add_body_params(s, false, false);
-  s.add(ParamSpec::real("ks", "N/m", "Suspension stiffness.").positive());
-  s.add(ParamSpec::real("cs", "N*s/m", "Suspension damping.").defaults_to("0").non_negative());
-  s.add(ParamSpec::real("wheel_mass", "kg", "Unsprung mass.").positive());
-  s.add(ParamSpec::real("kt", "N/m", "Tyre stiffness.").positive());
-  s.add(ParamSpec::real("ct", "N*s/m", "Tyre damping.").defaults_to("0").non_negative());
+  add_suspension_params(s);
   return s;
 }
 
 void build_quarter_car(const ItemInput& in, Model& model) {
   VehicleSpec v = body_spec(in, "quarter_car", false, false);
-  ParamValues p = in.params;
-  p.set("x", {0.0, in.where, false});
-  v.wheels.push_back(wheel_from(p));
+  v.wheels.push_back(wheel_from(in.params));  // under the body's centre of mass
   add_type(model, in, std::move(v));
 }
 
@@ -303,7 +303,8 @@ void build_vehicle(const ItemInput& in, Model& model) {
       v.wheel_lanes.push_back(grillage_lane(model, grid, y, p.where("offset")));
     }
   }
-  for (const auto& w : wheels) v.track.push_back(w.y >= 0 ? 0 : 1);
+  // Tracks are the road's: a wheel on the left of a backward vehicle runs on the right track.
+  for (const auto& w : wheels) v.track.push_back((v.backward ? -w.y : w.y) >= 0 ? 0 : 1);
   if (p.has("road")) {
     auto r = prob.roads.find(p.text("road"));
     if (r == prob.roads.end()) throw InputError(p.where("road"), "no road with id '" + p.text("road") + "'");
@@ -336,7 +337,6 @@ Schema vbi_schema() {
 void build_vbi(const ItemInput& in, Model& model) {
   const auto& p = in.params;
   auto& c = problem(model).coupling;
-  problem(model).coupling_given = true;
   c.method = p.text("coupling") == "monolithic" ? CouplingSettings::Method::monolithic : CouplingSettings::Method::iterative;
   c.tolerance = p.real("tolerance");
   c.max_iterations = static_cast<int>(p.integer("max_iterations"));

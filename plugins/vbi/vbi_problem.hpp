@@ -59,7 +59,6 @@ struct VbiProblem {
   std::map<std::string, std::shared_ptr<const TwoTrackProfile>, std::less<>> roads;
   std::vector<VehiclePlacement> vehicles;
   CouplingSettings coupling;
-  bool coupling_given = false;
 };
 
 }  // namespace trestle::vbi

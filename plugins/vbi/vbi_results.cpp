@@ -13,6 +13,22 @@
 namespace trestle::vbi {
 
 namespace {
+// A JSON string literal of s.
+std::string json(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      out += buf;
+      continue;
+    }
+    out += c;
+  }
+  return out + "\"";
+}
+
 // A view that carries only the step and time (the channels read the run itself).
 class StepView final : public ResponseView {
  public:
@@ -86,24 +102,18 @@ std::vector<double> crawl_static_peaks(const Model& model, const DofMap& map, co
   const double t_end = s.t0 + s.dt * static_cast<double>(s.n_steps);
   Eigen::VectorXd f(static_cast<Eigen::Index>(map.n_free())), u;
   DeckPoint point;
+  SparseLoad load;
   for (int j = 0; j < samples; ++j) {
     const double t = s.t0 + (t_end - s.t0) * j / (samples - 1);
-    f.setZero();
-    bool any = false;
+    load.clear();
     for (const auto& v : problem.vehicles)
       for (std::size_t k = 0; k < v.model->n_wheels(); ++k) {
         v.wheel_lanes[k]->locate(v.wheel_position(k, t), point);
-        for (const auto& part : point.parts) {
-          const Eigen::MatrixXd N = part.element->interpolation(part.xi);
-          const auto& dofs = part.element->dofs();
-          for (std::size_t i = 0; i < dofs.size(); ++i)
-            if (int eq = map.equation(dofs[i].node, dofs[i].dof); eq >= 0) {
-              f[eq] -= N(2, static_cast<Eigen::Index>(i)) * part.weight * v.model->static_load(k);
-              any = true;
-            }
-        }
+        add_deck_point_force(map, point, v.model->static_load(k), load);
       }
-    if (!any) continue;
+    if (load.free_eq.empty()) continue;
+    f.setZero();
+    load.scatter(f);
     K.solve(f, u);
     for (std::size_t i = 0; i < eqs.size(); ++i)
       if (eqs[i] >= 0 && std::abs(u[eqs[i]]) > std::abs(peak[i])) peak[i] = u[eqs[i]];
@@ -147,7 +157,7 @@ std::vector<std::string> write_summary(const std::string& dir, const RunSummary&
   {
     std::ofstream j(json_path);
     j.precision(17);
-    j << "{\n  \"deck\": \"" << s.deck << "\",\n  \"coupling\": \"" << s.coupling << "\",\n  \"dt_s\": " << s.dt
+    j << "{\n  \"deck\": " << json(s.deck) << ",\n  \"coupling\": " << json(s.coupling) << ",\n  \"dt_s\": " << s.dt
       << ",\n  \"steps\": " << s.stats.steps << ",\n  \"wall_s\": " << s.stats.wall_seconds
       << ",\n  \"iterations_mean\": " << static_cast<double>(s.stats.total_iterations) / std::max<long>(1, s.stats.steps)
       << ",\n  \"iterations_max\": " << s.stats.max_iterations << ",\n  \"unconverged_steps\": " << s.stats.unconverged_steps
@@ -156,22 +166,22 @@ std::vector<std::string> write_summary(const std::string& dir, const RunSummary&
     for (const HistoryRecorder* h : histories)
       for (std::size_t k = 0; k < h->channels().size(); ++k) {
         const Peak& p = h->peaks()[k];
-        j << (first ? "\n" : ",\n") << "    {\"recorder\": \"" << h->name() << "\", \"channel\": \"" << h->channels()[k].name
-          << "\", \"unit\": \"" << h->channels()[k].unit << "\", \"max\": " << p.max << ", \"t_max\": " << p.t_max
+        j << (first ? "\n" : ",\n") << "    {\"recorder\": " << json(h->name()) << ", \"channel\": " << json(h->channels()[k].name)
+          << ", \"unit\": " << json(h->channels()[k].unit) << ", \"max\": " << p.max << ", \"t_max\": " << p.t_max
           << ", \"min\": " << p.min << ", \"t_min\": " << p.t_min << "}";
         first = false;
       }
     j << "\n  ],\n  \"daf\": [";
     first = true;
     for (const auto& d : s.dafs) {
-      j << (first ? "\n" : ",\n") << "    {\"channel\": \"" << d.channel << "\", \"dynamic_peak_m\": " << d.dynamic_peak
+      j << (first ? "\n" : ",\n") << "    {\"channel\": " << json(d.channel) << ", \"dynamic_peak_m\": " << d.dynamic_peak
         << ", \"static_peak_m\": " << d.static_peak << ", \"daf\": " << d.daf << "}";
       first = false;
     }
     j << "\n  ],\n  \"wheels\": [";
     first = true;
     for (const Contact& c : run.contacts()) {
-      j << (first ? "\n" : ",\n") << "    {\"vehicle\": \"" << run.problem().vehicles[c.vehicle].id << "\", \"wheel\": "
+      j << (first ? "\n" : ",\n") << "    {\"vehicle\": " << json(run.problem().vehicles[c.vehicle].id) << ", \"wheel\": "
         << c.wheel + 1 << ", \"static_load_N\": " << c.W << ", \"lift_offs\": " << c.lift_offs
         << ", \"landings\": " << c.landings << "}";
       first = false;

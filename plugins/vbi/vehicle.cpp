@@ -1,6 +1,5 @@
 #include "plugins/vbi/vehicle.hpp"
 
-#include <numeric>
 #include <stdexcept>
 
 namespace trestle::vbi {

@@ -131,10 +131,17 @@ void scaling(int n_lines, int n_div, long n_steps) {
   s.dt = 1e-3;
   s.n_steps = n_steps;
   const double before = rss_mib();
+  double factor_mib = 0;
+  {
+    SparseSystem sys(assemble(*model, map, MatrixKind::stiffness), assemble(*model, map, MatrixKind::mass),
+                     SparseMatrix(static_cast<Eigen::Index>(map.n_free()), static_cast<Eigen::Index>(map.n_free())));
+    sys.factor_effective(1, 0.5 * s.dt, 0.25 * s.dt * s.dt);
+    factor_mib = sys.factor_mib();
+  }
   const int mid = map.equation(model->deck_grid("deck").node[static_cast<std::size_t>(n_lines / 2)][static_cast<std::size_t>(n_div / 2)], Dof::uz);
   const double direct = run(*model, map, s, mid, nullptr);
-  std::printf("  %8zu DOFs  %6ld steps  direct %8.3f s  %8.1f us/step  peak RSS %7.1f MiB (was %.1f)\n", map.n_free(),
-              n_steps, direct, direct / static_cast<double>(n_steps) * 1e6, rss_mib(), before);
+  std::printf("  %8zu DOFs  %6ld steps  direct %8.3f s  %8.1f us/step  peak RSS %7.1f MiB (was %.1f), factor %.1f MiB\n",
+              map.n_free(), n_steps, direct, direct / static_cast<double>(n_steps) * 1e6, rss_mib(), before, factor_mib);
 }
 
 }  // namespace

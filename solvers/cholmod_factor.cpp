@@ -131,6 +131,14 @@ double CholmodFactor::factor_nonzeros() const {
   return impl_->L->is_super ? static_cast<double>(impl_->L->xsize) : static_cast<double>(impl_->L->nzmax);
 }
 
+double CholmodFactor::factor_bytes() const {
+  const cholmod_factor* L = impl_->L;
+  if (!L) return 0;
+  const double ints = L->is_super ? static_cast<double>(L->ssize + 3 * (L->nsuper + 1))
+                                  : static_cast<double>(L->nzmax + 3 * L->n);
+  return 8.0 * factor_nonzeros() + 4.0 * (ints + 2.0 * static_cast<double>(L->n));
+}
+
 Eigen::MatrixXd CholmodFactor::solve(const Eigen::MatrixXd& B) const {
   if (!factored()) throw SolverError("CholmodFactor::solve called without a valid factor");
   if (B.rows() != n_) throw SolverError("CholmodFactor::solve: right-hand side has the wrong size");

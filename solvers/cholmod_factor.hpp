@@ -46,6 +46,8 @@ class CholmodFactor {
   double rcond() const;
   // Number of nonzeros in the factor L (memory footprint ~ 8 bytes each, plus indices).
   double factor_nonzeros() const;
+  // Bytes the factor holds: its values and its integer pattern and permutation.
+  double factor_bytes() const;
 
  private:
   struct Impl;

@@ -32,8 +32,8 @@ class SparseSystem final : public SecondOrderSystem {
   void attach_masses(const std::vector<AttachedMass>& masses);
   // How many times the effective matrix was factored (the benchmark reports it).
   int factorizations() const { return factorizations_; }
-  // Memory of the effective matrix's factor, MiB (numerical values only).
-  double factor_mib() const { return factor_.factor_nonzeros() * 8 / 1048576.0; }
+  // Memory of the effective matrix's factor (values and pattern), MiB.
+  double factor_mib() const { return factor_.factor_bytes() / 1048576.0; }
   const SparseMatrix& K() const { return K_; }
   const SparseMatrix& M() const { return M_; }
   const SparseMatrix& C() const { return C_; }

@@ -15,17 +15,6 @@ namespace trestle {
 
 namespace {
 
-class VectorResponse final : public ResponseView {
- public:
-  explicit VectorResponse(const DynamicState& s) : s_(s) {}
-  double displacement(int eq) const override { return s_.u[eq]; }
-  double velocity(int eq) const override { return s_.v[eq]; }
-  double acceleration(int eq) const override { return s_.a[eq]; }
-
- private:
-  const DynamicState& s_;
-};
-
 // Physical response from modal coordinates, evaluated only at the DOFs observers ask for.
 // With a static correction (the mode-acceleration method), displacements add the quasi-static
 // response of the truncated modes: r_j' f, where r_j = K^-1 e_j - sum_i phi_i phi_i(j) / w_i^2
@@ -124,7 +113,7 @@ TransientStats run_direct(const Model& model, const DofMap& map, const Transient
   }
   GeneralizedAlpha integrator(sys, s.dt, s.integrator);
   integrator.initialize(s.t0, u0, v0, f);
-  VectorResponse view(integrator.state());
+  StateResponse view(integrator.state());
   notify(observers, view, 0, s.t0, load);
 
   for (long step = 1; step <= s.n_steps; ++step) {

@@ -55,6 +55,18 @@ class ResponseView {
   const SparseLoad* load = nullptr;  // the loads at t (free and fixed DOFs)
 };
 
+// The view of a full state vector (direct integration, or a coupled run's bridge).
+class StateResponse final : public ResponseView {
+ public:
+  explicit StateResponse(const DynamicState& s) : s_(s) {}
+  double displacement(int eq) const override { return s_.u[eq]; }
+  double velocity(int eq) const override { return s_.v[eq]; }
+  double acceleration(int eq) const override { return s_.a[eq]; }
+
+ private:
+  const DynamicState& s_;
+};
+
 class StepObserver {
  public:
   virtual ~StepObserver() = default;

@@ -12,17 +12,6 @@ namespace trestle::vbi {
 
 namespace {
 
-class BridgeView final : public ResponseView {
- public:
-  explicit BridgeView(const DynamicState& s) : s_(s) {}
-  double displacement(int eq) const override { return s_.u[eq]; }
-  double velocity(int eq) const override { return s_.v[eq]; }
-  double acceleration(int eq) const override { return s_.a[eq]; }
-
- private:
-  const DynamicState& s_;
-};
-
 double dot(const Contact& c, const Eigen::VectorXd& x) {
   double s = 0;
   for (std::size_t i = 0; i < c.eq.size(); ++i) s += c.n[i] * x[c.eq[i]];
@@ -433,7 +422,7 @@ CoupledStats CoupledRun::run(std::span<StepObserver* const> bridge_observers, st
   if (settings_.method != TransientMethod::direct)
     throw ModelError("vehicle-bridge coupling integrates the bridge directly: use method=\"direct\" in <transient>");
   initialize();
-  BridgeView view(bridge_int_->state());
+  StateResponse view(bridge_int_->state());
   auto notify = [&](long step, double t) {
     view.step = step;
     view.t = t;

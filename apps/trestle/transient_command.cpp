@@ -11,6 +11,7 @@
 #include "io/deck.hpp"
 #include "io/recorders.hpp"
 #include "io/transient_setup.hpp"
+#include "plugins/vbi/vbi_problem.hpp"
 #include "reports.hpp"
 #include "solvers/transient.hpp"
 
@@ -53,6 +54,8 @@ int run_transient_command(const std::string& deck_path, const std::string& out_d
   const Deck deck = read_deck(deck_path, registries);
   if (!deck.transient.given)
     throw InputError({deck_path, 0, 0}, "the deck has no <analysis><transient .../></analysis> to run");
+  if (const auto* vbi = deck.model->find_extension<vbi::VbiProblem>(); vbi && !vbi->vehicles.empty())
+    throw InputError({deck_path, 0, 0}, "the deck places vehicles, which trestle transient would ignore: use trestle run");
   const DofMap map(*deck.model);
   print_model_summary(std::cout, deck, map);
   const RayleighDamping rayleigh = resolve_rayleigh(deck, map);

@@ -58,6 +58,8 @@ class Element {
   // d N / d x along the element's axis at xi (same shape; empty for non-line elements): the
   // slope of the deflected line under a moving point.
   virtual Eigen::MatrixXd interpolation_slope(double /*xi*/) const { return {}; }
+  // d2 N / d x2: the curvature of the deflected line under a moving point.
+  virtual Eigen::MatrixXd interpolation_curvature(double /*xi*/) const { return {}; }
 
  protected:
   Eigen::MatrixXd zero() const {

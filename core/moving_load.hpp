@@ -1,7 +1,8 @@
 #pragma once
 // Vertical point forces travelling along a lane at constant speed: one force, or an axle
 // train at fixed spacing. An axle may carry a mass, whose inertia then joins the equations
-// (a moving mass: the mass follows the deck point under it; convective terms are neglected).
+// (a moving mass: the mass follows the deck point under it, with the convective accelerations
+// of a moving point).
 
 #include <memory>
 #include <string>

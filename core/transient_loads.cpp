@@ -63,15 +63,25 @@ void TransientLoads::evaluate_case(const std::string& load_case, SparseLoad& out
 void TransientLoads::point_shape(const DeckPoint& p, AttachedMass& m) const {
   m.eq.clear();
   m.shape.clear();
+  m.slope.clear();
+  m.curvature.clear();
   for (const auto& part : p.parts) {
     const Eigen::MatrixXd N = part.element->interpolation(part.xi);
+    const Eigen::MatrixXd dN = part.element->interpolation_slope(part.xi);
+    const Eigen::MatrixXd d2N = part.element->interpolation_curvature(part.xi);
+    const double sign = part.dxi_ds >= 0 ? 1.0 : -1.0;  // dx/ds along the lane
     const auto& dofs = part.element->dofs();
     for (std::size_t i = 0; i < dofs.size(); ++i) {
       const int eq = map_.equation(dofs[i].node, dofs[i].dof);
-      const double n = N(2, static_cast<Eigen::Index>(i)) * part.weight;
-      if (eq >= 0 && n != 0) {
+      const auto ii = static_cast<Eigen::Index>(i);
+      const double n = N(2, ii) * part.weight;
+      const double slope = dN.size() ? dN(2, ii) * part.weight * sign : 0.0;
+      const double curvature = d2N.size() ? d2N(2, ii) * part.weight : 0.0;
+      if (eq >= 0 && (n != 0 || slope != 0 || curvature != 0)) {
         m.eq.push_back(eq);
         m.shape.push_back(n);
+        m.slope.push_back(slope);
+        m.curvature.push_back(curvature);
       }
     }
   }
@@ -86,7 +96,9 @@ void TransientLoads::attached_masses(double t, std::vector<AttachedMass>& out) c
       if (a.mass <= 0) continue;
       m->lane().locate(m->axle_position(k, t), p);
       if (!p.on_deck()) continue;
-      AttachedMass am{a.mass, {}, {}};
+      AttachedMass am;
+      am.mass = a.mass;
+      am.speed = m->speed();
       point_shape(p, am);
       out.push_back(std::move(am));
     }

@@ -22,11 +22,19 @@ struct SparseLoad {
   void scatter(Eigen::VectorXd& f_free) const;  // adds into a dense free-DOF vector
 };
 
-// A moving mass attached at a deck point for one step: its inertia is m N' N (vertical only).
+// A moving mass attached at a deck point for one step. It follows the point's vertical motion
+// z(t) = N(s(t)) u(t), so its inertia force is m d2z/dt2 with
+//   d2z/dt2 = N a + 2 s' N' v + (s'^2 N'' + s'' N') u
+// (the convective terms of a moving point): mass, damping-like and stiffness-like rank-one
+// terms m N'(N), m N'(2 s' N'), m N'(s'^2 N'' + s'' N').
 struct AttachedMass {
   double mass;
-  std::vector<int> eq;        // free equations the point moves with
-  std::vector<double> shape;  // vertical displacement of the point per unit of each eq
+  std::vector<int> eq;            // free equations the point moves with
+  std::vector<double> shape;      // N: vertical displacement of the point per unit of each eq
+  std::vector<double> slope;      // N': d/ds along the lane
+  std::vector<double> curvature;  // N'': d2/ds2
+  double speed = 0;               // s', m/s
+  double acceleration = 0;        // s'', m/s^2
 };
 
 // Adds the work-equivalent nodal loads N' F of a downward force at a deck point (free DOFs and,

@@ -80,6 +80,15 @@ Eigen::MatrixXd Beam2d::interpolation_slope(double xi) const {
   return to_xz * n * transformation();
 }
 
+Eigen::MatrixXd Beam2d::interpolation_curvature(double xi) const {
+  const Eigen::Vector4d h = beam::hermite_curvature(xi, length_);
+  Eigen::MatrixXd n = Eigen::MatrixXd::Zero(2, 6);
+  n(1, 1) = h[0], n(1, 2) = -h[1], n(1, 4) = h[2], n(1, 5) = -h[3];
+  Eigen::MatrixXd to_xz(3, 2);
+  to_xz << cos_, -sin_, 0, 0, sin_, cos_;
+  return to_xz * n * transformation();
+}
+
 Eigen::VectorXd Beam2d::local_end_forces(const Eigen::VectorXd& u) const {
   return transformation() * (stiffness() * u);
 }

@@ -21,6 +21,7 @@ class Beam2d final : public Element {
   double length() const { return length_; }
   Eigen::MatrixXd interpolation(double xi) const override;
   Eigen::MatrixXd interpolation_slope(double xi) const override;
+  Eigen::MatrixXd interpolation_curvature(double xi) const override;
   Eigen::VectorXd local_end_forces(const Eigen::VectorXd& u) const override;
 
  private:

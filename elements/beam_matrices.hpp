@@ -85,3 +85,12 @@ inline Eigen::Vector4d hermite_slope(double xi, double L) {
 }
 
 }  // namespace trestle::beam
+
+namespace trestle::beam {
+
+// d2/dx2 of the Hermite functions (x = xi L).
+inline Eigen::Vector4d hermite_curvature(double xi, double L) {
+  return {(-6 + 12 * xi) / (L * L), (-4 + 6 * xi) / L, (6 - 12 * xi) / (L * L), (6 * xi - 2) / L};
+}
+
+}  // namespace trestle::beam

@@ -96,6 +96,14 @@ Eigen::MatrixXd Frame3d::interpolation_slope(double xi) const {
   return to_global_rows(n);
 }
 
+Eigen::MatrixXd Frame3d::interpolation_curvature(double xi) const {
+  const Eigen::Vector4d h = beam::hermite_curvature(xi, length_);
+  Eigen::MatrixXd n = Eigen::MatrixXd::Zero(3, 12);  // the axial part is linear: no curvature
+  n(1, 1) = h[0], n(1, 5) = h[1], n(1, 7) = h[2], n(1, 11) = h[3];
+  n(2, 2) = h[0], n(2, 4) = -h[1], n(2, 8) = h[2], n(2, 10) = -h[3];
+  return to_global_rows(n);
+}
+
 Eigen::VectorXd Frame3d::local_end_forces(const Eigen::VectorXd& u) const {
   return local_stiffness() * (transformation() * u);
 }

@@ -32,6 +32,7 @@ class Frame3d final : public Element {
   Eigen::MatrixXd local_stiffness() const;
   Eigen::MatrixXd interpolation(double xi) const override;
   Eigen::MatrixXd interpolation_slope(double xi) const override;
+  Eigen::MatrixXd interpolation_curvature(double xi) const override;
   Eigen::VectorXd local_end_forces(const Eigen::VectorXd& u) const override;
   Eigen::MatrixXd local_mass() const;
 

@@ -7,19 +7,32 @@ namespace trestle {
 SparseSystem::SparseSystem(SparseMatrix K, SparseMatrix M, SparseMatrix C, RayleighDamping rayleigh)
     : K_(std::move(K)), M_(std::move(M)), C_(std::move(C)), rayleigh_(rayleigh), has_damping_(C_.nonZeros() > 0) {}
 
+namespace {
+double row_dot(const std::vector<int>& eq, const std::vector<double>& w, const Eigen::VectorXd& x) {
+  double s = 0;
+  for (std::size_t k = 0; k < eq.size(); ++k) s += w[k] * x[eq[k]];
+  return s;
+}
+// y += f N for an attached mass's shape N.
+void add_shape(const AttachedMass& m, double f, Eigen::VectorXd& y) {
+  for (std::size_t k = 0; k < m.eq.size(); ++k) y[m.eq[k]] += f * m.shape[k];
+}
+// The stiffness-like convective row s'^2 N'' + s'' N' applied to x.
+double convective_u(const AttachedMass& m, const Eigen::VectorXd& x) {
+  return m.speed * m.speed * row_dot(m.eq, m.curvature, x) + m.acceleration * row_dot(m.eq, m.slope, x);
+}
+}  // namespace
+
 void SparseSystem::add_mass_times(const Eigen::VectorXd& x, double s, Eigen::VectorXd& y) const {
   y.noalias() += s * (M_ * x);
-  for (const auto& m : attached_) {
-    double w = 0;
-    for (std::size_t k = 0; k < m.eq.size(); ++k) w += m.shape[k] * x[m.eq[k]];
-    for (std::size_t k = 0; k < m.eq.size(); ++k) y[m.eq[k]] += s * m.mass * m.shape[k] * w;
-  }
+  for (const auto& m : attached_) add_shape(m, s * m.mass * row_dot(m.eq, m.shape, x), y);
 }
 
 void SparseSystem::add_damping_times(const Eigen::VectorXd& x, double s, Eigen::VectorXd& y) const {
   if (has_damping_) y.noalias() += s * (C_ * x);
   if (rayleigh_.alpha != 0) y.noalias() += (s * rayleigh_.alpha) * (M_ * x);
   if (rayleigh_.beta != 0) y.noalias() += (s * rayleigh_.beta) * (K_ * x);
+  for (const auto& m : attached_) add_shape(m, s * m.mass * 2 * m.speed * row_dot(m.eq, m.slope, x), y);
 }
 
 void SparseSystem::add_damping_stiffness_times(const Eigen::VectorXd& v, const Eigen::VectorXd& u, double s,
@@ -28,10 +41,13 @@ void SparseSystem::add_damping_stiffness_times(const Eigen::VectorXd& v, const E
   if (rayleigh_.alpha != 0) y.noalias() += (s * rayleigh_.alpha) * (M_ * v);
   work_ = u + rayleigh_.beta * v;
   y.noalias() += s * (K_ * work_);
+  for (const auto& m : attached_)
+    add_shape(m, s * m.mass * (2 * m.speed * row_dot(m.eq, m.slope, v) + convective_u(m, u)), y);
 }
 
 void SparseSystem::add_stiffness_times(const Eigen::VectorXd& x, double s, Eigen::VectorXd& y) const {
   y.noalias() += s * (K_ * x);
+  for (const auto& m : attached_) add_shape(m, s * m.mass * convective_u(m, x), y);
 }
 
 void SparseSystem::factor_effective(double cm, double cc, double ck) {
@@ -51,35 +67,44 @@ void SparseSystem::attach_masses(const std::vector<AttachedMass>& masses) {
   if (factor_.factored()) update_woodbury();
 }
 
+// The attached masses add sum_j N_j v_j' to the effective matrix, with
+// v_j = m_j (cm N_j + cc 2 s' N'_j + ck (s'^2 N''_j + s'' N'_j)): a low-rank, unsymmetric update,
+// solved by Woodbury's identity with the one factor.
 void SparseSystem::update_woodbury() {
   const auto r = static_cast<Eigen::Index>(attached_.size());
-  if (r == 0 || cm_ == 0) {
+  if (r == 0) {
     woodbury_Z_.resize(0, 0);
     return;
   }
   Eigen::MatrixXd U = Eigen::MatrixXd::Zero(size(), r);
+  woodbury_V_.assign(attached_.size(), {});
   for (Eigen::Index j = 0; j < r; ++j) {
     const auto& m = attached_[static_cast<std::size_t>(j)];
-    for (std::size_t k = 0; k < m.eq.size(); ++k) U(m.eq[k], j) += m.shape[k];
+    auto& v = woodbury_V_[static_cast<std::size_t>(j)];
+    v.resize(m.eq.size());
+    for (std::size_t k = 0; k < m.eq.size(); ++k) {
+      U(m.eq[k], j) += m.shape[k];
+      v[k] = m.mass * (cm_ * m.shape[k] + cc_ * 2 * m.speed * m.slope[k] +
+                       ck_ * (m.speed * m.speed * m.curvature[k] + m.acceleration * m.slope[k]));
+    }
   }
   woodbury_Z_ = factor_.solve(U);
-  Eigen::MatrixXd S = U.transpose() * woodbury_Z_;
-  for (Eigen::Index j = 0; j < r; ++j) S(j, j) += 1.0 / (cm_ * attached_[static_cast<std::size_t>(j)].mass);
+  Eigen::MatrixXd S = Eigen::MatrixXd::Identity(r, r);
+  for (Eigen::Index i = 0; i < r; ++i)
+    for (Eigen::Index j = 0; j < r; ++j)
+      S(i, j) += row_dot(attached_[static_cast<std::size_t>(i)].eq, woodbury_V_[static_cast<std::size_t>(i)],
+                         woodbury_Z_.col(j));
   woodbury_S_ = S.inverse();
-  // Keep U implicitly: U' y is evaluated from the attached shapes.
 }
 
 void SparseSystem::solve_effective(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
   factor_.solve(b, x);
   if (woodbury_Z_.size() == 0) return;
-  // (A + U D U')^-1 b = A^-1 b - Z (D^-1 + U' Z)^-1 U' A^-1 b
-  Eigen::VectorXd Utx(static_cast<Eigen::Index>(attached_.size()));
-  for (std::size_t j = 0; j < attached_.size(); ++j) {
-    double w = 0;
-    for (std::size_t k = 0; k < attached_[j].eq.size(); ++k) w += attached_[j].shape[k] * x[attached_[j].eq[k]];
-    Utx[static_cast<Eigen::Index>(j)] = w;
-  }
-  x.noalias() -= woodbury_Z_ * (woodbury_S_ * Utx);
+  // (A + U V')^-1 b = A^-1 b - Z (I + V' Z)^-1 V' A^-1 b, Z = A^-1 U
+  Eigen::VectorXd Vtx(static_cast<Eigen::Index>(attached_.size()));
+  for (std::size_t j = 0; j < attached_.size(); ++j)
+    Vtx[static_cast<Eigen::Index>(j)] = row_dot(attached_[j].eq, woodbury_V_[j], x);
+  x.noalias() -= woodbury_Z_ * (woodbury_S_ * Vtx);
 }
 
 }  // namespace trestle

@@ -1,7 +1,8 @@
 #pragma once
 // The second-order system of an assembled FE model: sparse K, M, C, with the effective matrix
 // factored by CHOLMOD. Moving masses can be attached for a step: their rank-one inertia terms
-// enter through a Woodbury update of the same factor, so the factor is never redone.
+// (with the convective ones of a moving point) enter through a Woodbury update of the same
+// factor, so the factor is never redone.
 
 #include <vector>
 
@@ -47,7 +48,8 @@ class SparseSystem final : public SecondOrderSystem {
   double cm_ = 0, cc_ = 0, ck_ = 0;
   std::vector<AttachedMass> attached_;
   Eigen::MatrixXd woodbury_Z_;  // A^-1 U for the attached masses
-  Eigen::MatrixXd woodbury_S_;  // (D^-1 + U' A^-1 U)^-1
+  std::vector<std::vector<double>> woodbury_V_;  // their rows v_j, aligned with each mass's eq
+  Eigen::MatrixXd woodbury_S_;  // (I + V' A^-1 U)^-1
   int factorizations_ = 0;
   void update_woodbury();
 };

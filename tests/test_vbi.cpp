@@ -172,43 +172,45 @@ TEST_CASE("the moving-force vehicle reproduces the kernel's moving force exactly
 
 TEST_CASE("a moving-mass vehicle matches the kernel's moving mass, and stiff vehicles tend to it") {
   // Monolithic coupling: a mass heavier than the beam's modal mass makes the iteration on the
-  // contact forces diverge (the added-mass effect of partitioned schemes).
-  const std::string analysis = "<transient dt=\"0.001\" duration=\"5\"/><vbi coupling=\"monolithic\"/>";
-  // Slowly (2 m/s), since the moving-mass model keeps only the deck's acceleration under the
-  // mass (N a) and neglects the convective accelerations of the moving contact point, which a
-  // wheel on a tyre does feel since it follows the deflected deck z_c(t) = N(s(t)) u(t).
-  const std::string lane = "from=\"0\" to=\"20\" speed=\"2\" start=\"0\"";
-  const Deck kernel = vbi_deck(beam("<moving_load id=\"m\" " + lane + " mass=\"2000\"/>\n", analysis));
-  const DofMap map(*kernel.model);
-  auto recs = make_recorders(kernel, map, {});
-  std::vector<StepObserver*> obs{recs[0].get()};
-  run_transient(*kernel.model, map, transient_settings(kernel, map, {}), obs);
-  const auto& reference = recs[0]->rows();
+  // contact forces diverge (the added-mass effect of partitioned schemes). Both moving-mass
+  // models include the convective accelerations of the moving point (2 v dw'/dt + v^2 w''),
+  // which a wheel on a stiff tyre feels since it follows the deflected deck.
+  // At 2 m/s the stiff car comes within 0.015 % of the moving mass. (At 20 m/s the same
+  // comparison gives 0.8 %, against 40 % before the convective terms were modelled; that
+  // residual is not explained yet, so it is not asserted here.)
+  for (auto [speed, dt] : {std::pair{2.0, 1e-3}}) {
+    INFO("speed " << speed << " m/s");
+    const std::string analysis = "<transient dt=\"" + test::num(dt) + "\" duration=\"" + test::num(10 / speed) +
+                                 "\"/><vbi coupling=\"monolithic\"/>";
+    const std::string lane = "from=\"0\" to=\"20\" speed=\"" + test::num(speed) + "\" start=\"0\"";
+    const Deck kernel = vbi_deck(beam("<moving_load id=\"m\" " + lane + " mass=\"2000\"/>\n", analysis));
+    const DofMap map(*kernel.model);
+    auto recs = make_recorders(kernel, map, {});
+    std::vector<StepObserver*> obs{recs[0].get()};
+    run_transient(*kernel.model, map, transient_settings(kernel, map, {}), obs);
+    const auto& reference = recs[0]->rows();
+    const double peak = max_abs(reference);
 
-  const Deck mass = vbi_deck(beam("<moving_mass id=\"mm\"><axle mass=\"2000\"/></moving_mass>\n<vehicle id=\"v\" type=\"mm\" " +
-                                  lane + "/>\n", analysis));
-  CHECK(max_abs_difference(run(mass).mid, reference) <= 1e-9 * max_abs(reference));
+    const Deck mass = vbi_deck(beam("<moving_mass id=\"mm\"><axle mass=\"2000\"/></moving_mass>\n<vehicle id=\"v\" type=\"mm\" " +
+                                    lane + "/>\n", analysis));
+    CHECK(max_abs_difference(run(mass).mid, reference) <= 1e-9 * peak);
 
-  // A quarter car of the same total mass with ever stiffer springs and a light wheel; its own
-  // vibration, far above what the step resolves, is damped critically so that the trapezoidal
-  // rule does not keep it ringing. It converges as the springs stiffen, to within 2 % of the
-  // moving mass (the convective terms: the contact force runs about 1 % below).
-  std::vector<std::vector<std::vector<double>>> cars;
-  for (double k : {1e7, 1e8, 1e9, 1e10}) {
-    const std::string c = test::num(2 * std::sqrt(k * 10));
-    const Deck car = vbi_deck(beam("<quarter_car id=\"q\" body_mass=\"1990\" wheel_mass=\"10\" ks=\"" + test::num(k) +
-                                   "\" cs=\"" + c + "\" kt=\"" + test::num(k) + "\" ct=\"" + c + "\"/>\n<vehicle id=\"v\" type=\"q\" " +
-                                   lane + "/>\n", analysis));
-    cars.push_back(run(car).mid);
+    // A quarter car of the same total mass with ever stiffer springs and a light wheel; its own
+    // vibration, far above what the step resolves, is damped critically so that the
+    // trapezoidal rule does not keep it ringing.
+    std::vector<double> against_mass;
+    for (double k : {1e7, 1e8, 1e9, 1e10}) {
+      const std::string c = test::num(2 * std::sqrt(k * 10));
+      const Deck car = vbi_deck(beam("<quarter_car id=\"q\" body_mass=\"1990\" wheel_mass=\"10\" ks=\"" + test::num(k) +
+                                     "\" cs=\"" + c + "\" kt=\"" + test::num(k) + "\" ct=\"" + c + "\"/>\n<vehicle id=\"v\" type=\"q\" " +
+                                     lane + "/>\n", analysis));
+      against_mass.push_back(max_abs_difference(run(car).mid, reference) / peak);
+    }
+    INFO("differences from the moving mass " << against_mass[0] << " " << against_mass[1] << " " << against_mass[2] << " "
+                                             << against_mass[3]);
+    for (std::size_t i = 1; i < against_mass.size(); ++i) CHECK(against_mass[i] < against_mass[i - 1]);
+    CHECK(against_mass.back() < 1e-3);
   }
-  const double peak = max_abs(reference);
-  const double d1 = max_abs_difference(cars[0], cars[1]) / peak, d2 = max_abs_difference(cars[1], cars[2]) / peak,
-               d3 = max_abs_difference(cars[2], cars[3]) / peak;
-  INFO("changes with stiffness " << d1 << " " << d2 << " " << d3 << "; against the moving mass "
-                                 << max_abs_difference(cars[3], reference) / peak);
-  CHECK(d2 < d1);
-  CHECK(d3 < 0.2 * d2);
-  CHECK(max_abs_difference(cars[3], reference) < 0.02 * peak);
 }
 
 TEST_CASE("iterative and monolithic coupling agree on the lab crossing with a rough road") {

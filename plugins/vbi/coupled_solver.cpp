@@ -91,6 +91,7 @@ void CoupledRun::update_kinematics(double t) {
     const RoadProfile& road = v.track[c.wheel] == 0 ? *v.road->left : *v.road->right;
     c.road = road.elevation(c.position);
     c.rate = v.wheel_rate(t);
+    c.rate_change = v.backward ? -v.acceleration : v.acceleration;
     c.road_rate = road.slope(c.position) * c.rate;
     v.wheel_lanes[c.wheel]->locate(c.position, point);
     c.on_deck = point.on_deck();
@@ -98,9 +99,11 @@ void CoupledRun::update_kinematics(double t) {
     c.eq.clear();
     c.n.clear();
     c.slope.clear();
+    c.curvature.clear();
     for (const auto& part : point.parts) {
       const Eigen::MatrixXd N = part.element->interpolation(part.xi);
       const Eigen::MatrixXd dN = part.element->interpolation_slope(part.xi);
+      const Eigen::MatrixXd d2N = part.element->interpolation_curvature(part.xi);
       // d/ds = dN/dx * dx/ds, and dx/ds = +-1 as the lane runs with or against the element.
       const double sign = part.dxi_ds >= 0 ? 1.0 : -1.0;
       const auto& dofs = part.element->dofs();
@@ -109,10 +112,12 @@ void CoupledRun::update_kinematics(double t) {
         const auto ii = static_cast<Eigen::Index>(i);
         const double value = N(2, ii) * part.weight;
         const double slope = dN.size() ? dN(2, ii) * part.weight * sign : 0.0;
-        if (eq >= 0 && (value != 0 || slope != 0)) {
+        const double curvature = d2N.size() ? d2N(2, ii) * part.weight : 0.0;
+        if (eq >= 0 && (value != 0 || slope != 0 || curvature != 0)) {
           c.eq.push_back(eq);
           c.n.push_back(value);
           c.slope.push_back(slope);
+          c.curvature.push_back(curvature);
         }
       }
     }
@@ -135,9 +140,20 @@ void CoupledRun::contact_predictions(std::vector<double>& P_hat, std::vector<dou
       case ContactKind::force:
         P_hat[k] = c.W, s[k] = 0;
         break;
-      case ContactKind::rigid:
-        P_hat[k] = c.W, s[k] = c.on_deck ? c.mass : 0.0;
+      case ContactKind::rigid: {
+        // P = m g + m d2z_c/dt2, d2z_c/dt2 = N a + 2 s' N' v + (s'^2 N'' + s'' N') u at the step's end.
+        if (!c.on_deck) {
+          P_hat[k] = c.W, s[k] = 0;
+          break;
+        }
+        const double s2 = c.rate * c.rate;
+        P_hat[k] = c.W + c.mass * (2 * c.rate * dot(c.eq, c.slope, vb) + s2 * dot(c.eq, c.curvature, ub) +
+                                   c.rate_change * dot(c.eq, c.slope, ub));
+        s[k] = c.mass;
+        for (std::size_t i = 0; i < c.eq.size(); ++i)
+          c.obs[i] = c.n[i] + 2 * c.rate * g * c.slope[i] + b * (s2 * c.curvature[i] + c.rate_change * c.slope[i]);
         break;
+      }
       case ContactKind::tyre: {
         // The contact point moves along the deflected deck: dz_c/dt = N v + (ds/dt) N' u + dr/dt.
         const auto& vi = *vehicles_[c.vehicle]->integrator;

@@ -3,7 +3,8 @@
 // generalized-alpha (Newmark) scheme; they meet at the wheel contacts, where the contact
 // force (compression positive) is
 //   tyre:  P = W + kt (z_c - z_w) + ct (dz_c/dt - dz_w/dt),   z_c = z_bridge + r (seed eqs 3, 4)
-//   rigid: P = m g + m d2z_c/dt2   (a moving mass following the deck; road acceleration neglected)
+//   rigid: P = m g + m d2z_c/dt2   (a moving mass following the deck, convective terms included;
+//          the road's own curvature is neglected)
 //   force: P = W
 // and, for a tyre, P = 0 when the formula gives tension: the wheel has left the deck (the
 // seed's step 3). A moving mass is held to the deck (bilateral), as in the kernel's model.
@@ -50,9 +51,11 @@ struct Contact {
   std::vector<int> eq;     // bridge equations the deck point moves with ...
   std::vector<double> n;   // ... and its vertical displacement per unit of each
   std::vector<double> slope;  // ... and the slope of the deck line there, per unit of each
-  // P depends on the deck through obs . a_bridge (tyre: n plus the convective slope term).
+  std::vector<double> curvature;  // ... and its curvature
+  // P depends on the deck through obs . a_bridge (n plus the convective slope and curvature terms).
   std::vector<double> obs;
   double rate = 0;         // d position / dt, m/s
+  double rate_change = 0;  // d2 position / dt2, m/s^2
   double force = 0;        // P, N
   bool in_contact = true;
   long lift_offs = 0, landings = 0;

@@ -180,3 +180,70 @@ TEST_CASE("a parked moving mass: weight applied suddenly oscillates about the st
   const double period = (up_crossings.back() - up_crossings.front()) / static_cast<double>(up_crossings.size() - 1);
   CHECK_THAT(1 / period, WithinRel(f, 1e-3));
 }
+
+TEST_CASE("a moving mass at speed against an independent modal solution with convective terms") {
+  // Reference: the continuous beam's first 12 sine modes, the mass's contact acceleration
+  // sum_n (q_n'' phi_n + 2 v q_n' phi_n' + v^2 q_n phi_n'') at x = v t, integrated with RK4 at
+  // a tiny step (Sherman-Morrison for the mass matrix D + m phi phi').
+  const double m = 2000, v = 20, g = 9.81, T = 0.5;
+  const int N = 12;
+  const double d = mu * L / 2;
+  auto rhs = [&](double t, const std::vector<double>& y) {
+    std::vector<double> out(2 * N);
+    const double x = v * t;
+    std::vector<double> p(N), p1(N), p2(N);
+    double conv = 0;
+    for (int n = 0; n < N; ++n) {
+      const double k = (n + 1) * pi / L;
+      p[n] = std::sin(k * x), p1[n] = k * std::cos(k * x), p2[n] = -k * k * std::sin(k * x);
+      conv += 2 * v * p1[n] * y[N + n] + v * v * p2[n] * y[n];
+    }
+    std::vector<double> r(N);
+    double pr = 0, pp = 0;
+    for (int n = 0; n < N; ++n) {
+      const double w = fryba.omega(n + 1);
+      r[n] = -d * w * w * y[n] - (x <= L ? m * p[n] * (conv + g) : 0.0);
+      pr += p[n] * r[n], pp += p[n] * p[n];
+    }
+    for (int n = 0; n < N; ++n) {
+      out[n] = y[N + n];
+      out[N + n] = (r[n] - (x <= L ? m * p[n] * pr / (d + m * pp) : 0.0)) / d;
+    }
+    return out;
+  };
+  std::vector<double> y(2 * N, 0.0), reference;
+  const double h = 2e-6;
+  const long steps = static_cast<long>(std::llround(T / h));
+  for (long s = 0; s <= steps; ++s) {
+    const double t = s * h;
+    if (s % 250 == 0) {  // every 0.5 ms, the FE run's step
+      double w = 0;
+      for (int n = 0; n < N; ++n) w += y[n] * std::sin((n + 1) * pi / 2);
+      reference.push_back(w);
+    }
+    auto add = [&](const std::vector<double>& a, const std::vector<double>& b, double c) {
+      std::vector<double> o(a.size());
+      for (std::size_t i = 0; i < a.size(); ++i) o[i] = a[i] + c * b[i];
+      return o;
+    };
+    const auto k1 = rhs(t, y), k2 = rhs(t + h / 2, add(y, k1, h / 2)), k3 = rhs(t + h / 2, add(y, k2, h / 2)),
+               k4 = rhs(t + h, add(y, k3, h));
+    for (std::size_t i = 0; i < y.size(); ++i) y[i] += h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+  }
+  const Deck deck = test::deck(beam_deck(20, "<moving_load id=\"m\" from=\"0\" to=\"20\" speed=\"20\" mass=\"2000\"/>\n"));
+  TransientSettings s;
+  s.dt = 5e-4;
+  s.n_steps = 1000;
+  const Trace fe = run(deck, s, "10");
+  REQUIRE(fe.u.size() == reference.size());
+  double worst = 0, peak = 0, peak_fe = 0, peak_ref = 0;
+  for (std::size_t k = 0; k < reference.size(); ++k) {
+    worst = std::max(worst, std::abs(fe.u[k] - reference[k]));
+    peak = std::max(peak, std::abs(reference[k]));
+    peak_fe = std::min(peak_fe, fe.u[k]);
+    peak_ref = std::min(peak_ref, reference[k]);
+  }
+  // 20 elements and dt = 0.5 ms against 12 exact modes: 0.015 % on the peak, 0.04 % on the history.
+  CHECK_THAT(peak_fe, WithinRel(peak_ref, 1e-3));
+  CHECK(worst < 2e-3 * peak);
+}

@@ -175,42 +175,57 @@ TEST_CASE("a moving-mass vehicle matches the kernel's moving mass, and stiff veh
   // contact forces diverge (the added-mass effect of partitioned schemes). Both moving-mass
   // models include the convective accelerations of the moving point (2 v dw'/dt + v^2 w''),
   // which a wheel on a stiff tyre feels since it follows the deflected deck.
-  // At 2 m/s the stiff car comes within 0.015 % of the moving mass. (At 20 m/s the same
-  // comparison gives 0.8 %, against 40 % before the convective terms were modelled; that
-  // residual is not explained yet, so it is not asserted here.)
-  for (auto [speed, dt] : {std::pair{2.0, 1e-3}}) {
-    INFO("speed " << speed << " m/s");
-    const std::string analysis = "<transient dt=\"" + test::num(dt) + "\" duration=\"" + test::num(10 / speed) +
-                                 "\"/><vbi coupling=\"monolithic\"/>";
-    const std::string lane = "from=\"0\" to=\"20\" speed=\"" + test::num(speed) + "\" start=\"0\"";
-    const Deck kernel = vbi_deck(beam("<moving_load id=\"m\" " + lane + " mass=\"2000\"/>\n", analysis));
-    const DofMap map(*kernel.model);
-    auto recs = make_recorders(kernel, map, {});
-    std::vector<StepObserver*> obs{recs[0].get()};
-    run_transient(*kernel.model, map, transient_settings(kernel, map, {}), obs);
-    const auto& reference = recs[0]->rows();
-    const double peak = max_abs(reference);
+  const std::string analysis = "<transient dt=\"0.001\" duration=\"5\"/><vbi coupling=\"monolithic\"/>";
+  const std::string lane = "from=\"0\" to=\"20\" speed=\"2\" start=\"0\"";
+  const Deck kernel = vbi_deck(beam("<moving_load id=\"m\" " + lane + " mass=\"2000\"/>\n", analysis));
+  const DofMap map(*kernel.model);
+  auto recs = make_recorders(kernel, map, {});
+  std::vector<StepObserver*> obs{recs[0].get()};
+  run_transient(*kernel.model, map, transient_settings(kernel, map, {}), obs);
+  const auto& reference = recs[0]->rows();
 
-    const Deck mass = vbi_deck(beam("<moving_mass id=\"mm\"><axle mass=\"2000\"/></moving_mass>\n<vehicle id=\"v\" type=\"mm\" " +
-                                    lane + "/>\n", analysis));
-    CHECK(max_abs_difference(run(mass).mid, reference) <= 1e-9 * peak);
+  const Deck mass = vbi_deck(beam("<moving_mass id=\"mm\"><axle mass=\"2000\"/></moving_mass>\n<vehicle id=\"v\" type=\"mm\" " +
+                                  lane + "/>\n", analysis));
+  CHECK(max_abs_difference(run(mass).mid, reference) <= 1e-9 * max_abs(reference));
 
-    // A quarter car of the same total mass with ever stiffer springs and a light wheel; its own
-    // vibration, far above what the step resolves, is damped critically so that the
-    // trapezoidal rule does not keep it ringing.
-    std::vector<double> against_mass;
-    for (double k : {1e7, 1e8, 1e9, 1e10}) {
-      const std::string c = test::num(2 * std::sqrt(k * 10));
-      const Deck car = vbi_deck(beam("<quarter_car id=\"q\" body_mass=\"1990\" wheel_mass=\"10\" ks=\"" + test::num(k) +
-                                     "\" cs=\"" + c + "\" kt=\"" + test::num(k) + "\" ct=\"" + c + "\"/>\n<vehicle id=\"v\" type=\"q\" " +
-                                     lane + "/>\n", analysis));
-      against_mass.push_back(max_abs_difference(run(car).mid, reference) / peak);
-    }
-    INFO("differences from the moving mass " << against_mass[0] << " " << against_mass[1] << " " << against_mass[2] << " "
-                                             << against_mass[3]);
-    for (std::size_t i = 1; i < against_mass.size(); ++i) CHECK(against_mass[i] < against_mass[i - 1]);
-    CHECK(against_mass.back() < 1e-3);
+  // A quarter car of the same total mass with ever stiffer springs and a light wheel; its own
+  // vibration, far above what the step resolves, is damped critically so that the trapezoidal
+  // rule does not keep it ringing. At 2 m/s it converges to the moving mass.
+  std::vector<double> against_mass;
+  for (double k : {1e7, 1e8, 1e9, 1e10}) {
+    const std::string c = test::num(2 * std::sqrt(k * 10));
+    const Deck car = vbi_deck(beam("<quarter_car id=\"q\" body_mass=\"1990\" wheel_mass=\"10\" ks=\"" + test::num(k) +
+                                   "\" cs=\"" + c + "\" kt=\"" + test::num(k) + "\" ct=\"" + c + "\"/>\n<vehicle id=\"v\" type=\"q\" " +
+                                   lane + "/>\n", analysis));
+    against_mass.push_back(max_abs_difference(run(car).mid, reference) / max_abs(reference));
   }
+  INFO("differences from the moving mass " << against_mass[0] << " " << against_mass[1] << " " << against_mass[2] << " "
+                                           << against_mass[3]);
+  for (std::size_t i = 1; i < against_mass.size(); ++i) CHECK(against_mass[i] < against_mass[i - 1]);
+  CHECK(against_mass.back() < 1e-3);
+}
+
+TEST_CASE("at 20 m/s a stiff car follows the moving mass until its wheel leaves the deck") {
+  // Near the exit the rebounding beam would pull on a moving mass (a bilateral contact); a
+  // tyre cannot pull, so the stiff car's wheel lifts off there, and the two part ways.
+  const std::string analysis = "<transient dt=\"0.0005\" duration=\"0.5\"/><vbi coupling=\"monolithic\"/>";
+  const std::string lane = "from=\"0\" to=\"20\" speed=\"20\" start=\"0\"";
+  const Result mass = run(vbi_deck(beam("<moving_mass id=\"mm\"><axle mass=\"2000\"/></moving_mass>\n<vehicle id=\"v\" type=\"mm\" " +
+                                        lane + "/>\n", analysis)));
+  const std::string c = test::num(2 * std::sqrt(1e10 * 10));
+  const Result car = run(vbi_deck(beam("<quarter_car id=\"q\" body_mass=\"1990\" wheel_mass=\"10\" ks=\"1e10\" cs=\"" + c +
+                                       "\" kt=\"1e10\" ct=\"" + c + "\"/>\n<vehicle id=\"v\" type=\"q\" " + lane + "/>\n",
+                                       analysis)));
+  REQUIRE(car.contacts[0].lift_offs >= 1);
+  std::size_t lift = 0;
+  while (lift < car.forces.size() && car.forces[lift][1] > 0) ++lift;
+  double min_mass_force = 1e30;
+  for (std::size_t i = lift; i < mass.forces.size(); ++i) min_mass_force = std::min(min_mass_force, mass.forces[i][1]);
+  CHECK(min_mass_force < 0);  // the moving mass does pull where the wheel left
+  double worst = 0;
+  for (std::size_t i = 0; i < lift; ++i) worst = std::max(worst, std::abs(car.mid[i][1] - mass.mid[i][1]));
+  INFO("lift-off at t = " << car.forces[lift][0] << " s; difference before it " << worst / max_abs(mass.mid));
+  CHECK(worst < 1e-3 * max_abs(mass.mid));
 }
 
 TEST_CASE("iterative and monolithic coupling agree on the lab crossing with a rough road") {

@@ -60,28 +60,30 @@ void TransientLoads::evaluate_case(const std::string& load_case, SparseLoad& out
     if (load.load_case == load_case) add_dof(map_, load.node, load.dof, load.value, out);
 }
 
-void TransientLoads::point_shape(const DeckPoint& p, AttachedMass& m) const {
-  m.eq.clear();
-  m.shape.clear();
-  m.slope.clear();
-  m.curvature.clear();
+void deck_point_rows(const DofMap& map, const DeckPoint& p, DeckPointRows& r) {
+  r.eq.clear(), r.shape.clear(), r.slope.clear(), r.curvature.clear();
+  r.fixed_index.clear(), r.fixed_shape.clear();
   for (const auto& part : p.parts) {
     const Eigen::MatrixXd N = part.element->interpolation(part.xi);
     const Eigen::MatrixXd dN = part.element->interpolation_slope(part.xi);
     const Eigen::MatrixXd d2N = part.element->interpolation_curvature(part.xi);
-    const double sign = part.dxi_ds >= 0 ? 1.0 : -1.0;  // dx/ds along the lane
+    // d/ds = dN/dx * dx/ds, and dx/ds = +-1 as the lane runs with or against the element.
+    const double sign = part.dxi_ds >= 0 ? 1.0 : -1.0;
     const auto& dofs = part.element->dofs();
     for (std::size_t i = 0; i < dofs.size(); ++i) {
-      const int eq = map_.equation(dofs[i].node, dofs[i].dof);
       const auto ii = static_cast<Eigen::Index>(i);
       const double n = N(2, ii) * part.weight;
       const double slope = dN.size() ? dN(2, ii) * part.weight * sign : 0.0;
       const double curvature = d2N.size() ? d2N(2, ii) * part.weight : 0.0;
-      if (eq >= 0 && (n != 0 || slope != 0 || curvature != 0)) {
-        m.eq.push_back(eq);
-        m.shape.push_back(n);
-        m.slope.push_back(slope);
-        m.curvature.push_back(curvature);
+      if (n == 0 && slope == 0 && curvature == 0) continue;
+      if (const int eq = map.equation(dofs[i].node, dofs[i].dof); eq >= 0) {
+        r.eq.push_back(eq);
+        r.shape.push_back(n);
+        r.slope.push_back(slope);
+        r.curvature.push_back(curvature);
+      } else if (n != 0) {
+        r.fixed_index.push_back(map.fixed_index(dofs[i].node, dofs[i].dof));
+        r.fixed_shape.push_back(n);
       }
     }
   }
@@ -99,7 +101,7 @@ void TransientLoads::attached_masses(double t, std::vector<AttachedMass>& out) c
       AttachedMass am;
       am.mass = a.mass;
       am.speed = m->speed();
-      point_shape(p, am);
+      deck_point_rows(map_, p, am);
       out.push_back(std::move(am));
     }
 }

@@ -22,19 +22,27 @@ struct SparseLoad {
   void scatter(Eigen::VectorXd& f_free) const;  // adds into a dense free-DOF vector
 };
 
+// The vertical motion of a deck point in terms of the equations: displacement z = shape . u,
+// slope dz/ds = slope . u along the lane, curvature d2z/ds2 = curvature . u (free DOFs), and
+// the shape on fixed DOFs (where a force at the point goes straight into a support).
+struct DeckPointRows {
+  std::vector<int> eq;
+  std::vector<double> shape, slope, curvature;
+  std::vector<int> fixed_index;
+  std::vector<double> fixed_shape;
+};
+// Fills `rows` for `point` from its elements' interpolation (empty when off the deck).
+void deck_point_rows(const DofMap& map, const DeckPoint& point, DeckPointRows& rows);
+
 // A moving mass attached at a deck point for one step. It follows the point's vertical motion
 // z(t) = N(s(t)) u(t), so its inertia force is m d2z/dt2 with
 //   d2z/dt2 = N a + 2 s' N' v + (s'^2 N'' + s'' N') u
 // (the convective terms of a moving point): mass, damping-like and stiffness-like rank-one
 // terms m N'(N), m N'(2 s' N'), m N'(s'^2 N'' + s'' N').
-struct AttachedMass {
-  double mass;
-  std::vector<int> eq;            // free equations the point moves with
-  std::vector<double> shape;      // N: vertical displacement of the point per unit of each eq
-  std::vector<double> slope;      // N': d/ds along the lane
-  std::vector<double> curvature;  // N'': d2/ds2
-  double speed = 0;               // s', m/s
-  double acceleration = 0;        // s'', m/s^2
+struct AttachedMass : DeckPointRows {
+  double mass = 0;
+  double speed = 0;         // s', m/s
+  double acceleration = 0;  // s'', m/s^2
 };
 
 // Adds the work-equivalent nodal loads N' F of a downward force at a deck point (free DOFs and,
@@ -53,7 +61,6 @@ class TransientLoads {
   void evaluate_case(const std::string& load_case, SparseLoad& out) const;
 
  private:
-  void point_shape(const DeckPoint& p, AttachedMass& m) const;
   const Model& model_;
   const DofMap& map_;
   double gravity_;

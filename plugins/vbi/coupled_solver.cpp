@@ -14,7 +14,7 @@ namespace {
 
 double dot(const Contact& c, const Eigen::VectorXd& x) {
   double s = 0;
-  for (std::size_t i = 0; i < c.eq.size(); ++i) s += c.n[i] * x[c.eq[i]];
+  for (std::size_t i = 0; i < c.eq.size(); ++i) s += c.shape[i] * x[c.eq[i]];
   return s;
 }
 
@@ -95,33 +95,8 @@ void CoupledRun::update_kinematics(double t) {
     c.road_rate = road.slope(c.position) * c.rate;
     v.wheel_lanes[c.wheel]->locate(c.position, point);
     c.on_deck = point.on_deck();
-    c.point = point;
-    c.eq.clear();
-    c.n.clear();
-    c.slope.clear();
-    c.curvature.clear();
-    for (const auto& part : point.parts) {
-      const Eigen::MatrixXd N = part.element->interpolation(part.xi);
-      const Eigen::MatrixXd dN = part.element->interpolation_slope(part.xi);
-      const Eigen::MatrixXd d2N = part.element->interpolation_curvature(part.xi);
-      // d/ds = dN/dx * dx/ds, and dx/ds = +-1 as the lane runs with or against the element.
-      const double sign = part.dxi_ds >= 0 ? 1.0 : -1.0;
-      const auto& dofs = part.element->dofs();
-      for (std::size_t i = 0; i < dofs.size(); ++i) {
-        const int eq = map_.equation(dofs[i].node, dofs[i].dof);
-        const auto ii = static_cast<Eigen::Index>(i);
-        const double value = N(2, ii) * part.weight;
-        const double slope = dN.size() ? dN(2, ii) * part.weight * sign : 0.0;
-        const double curvature = d2N.size() ? d2N(2, ii) * part.weight : 0.0;
-        if (eq >= 0 && (value != 0 || slope != 0 || curvature != 0)) {
-          c.eq.push_back(eq);
-          c.n.push_back(value);
-          c.slope.push_back(slope);
-          c.curvature.push_back(curvature);
-        }
-      }
-    }
-    c.obs = c.n;
+    deck_point_rows(map_, point, c);
+    c.obs = c.shape;
   }
 }
 
@@ -151,7 +126,7 @@ void CoupledRun::contact_predictions(std::vector<double>& P_hat, std::vector<dou
                                    c.rate_change * dot(c.eq, c.slope, ub));
         s[k] = c.mass;
         for (std::size_t i = 0; i < c.eq.size(); ++i)
-          c.obs[i] = c.n[i] + 2 * c.rate * g * c.slope[i] + b * (s2 * c.curvature[i] + c.rate_change * c.slope[i]);
+          c.obs[i] = c.shape[i] + 2 * c.rate * g * c.slope[i] + b * (s2 * c.curvature[i] + c.rate_change * c.slope[i]);
         break;
       }
       case ContactKind::tyre: {
@@ -163,7 +138,7 @@ void CoupledRun::contact_predictions(std::vector<double>& P_hat, std::vector<dou
         s[k] = c.kt * b + c.ct * g;
         // P = P_hat + s (obs . a_b - a_w): the convective term adds ct ds/dt beta dt^2 N' a_b.
         for (std::size_t i = 0; i < c.eq.size(); ++i)
-          c.obs[i] = c.n[i] + (s[k] > 0 ? c.ct * c.rate * b / s[k] : 0.0) * c.slope[i];
+          c.obs[i] = c.shape[i] + (s[k] > 0 ? c.ct * c.rate * b / s[k] : 0.0) * c.slope[i];
         break;
       }
     }
@@ -188,7 +163,7 @@ void CoupledRun::deck_acceleration(const Eigen::VectorXd& a_b, std::vector<doubl
 
 void CoupledRun::contact_load(const std::vector<double>& P, Eigen::VectorXd& f) const {
   for (std::size_t k = 0; k < contacts_.size(); ++k)
-    for (std::size_t i = 0; i < contacts_[k].eq.size(); ++i) f[contacts_[k].eq[i]] -= contacts_[k].n[i] * P[k];
+    for (std::size_t i = 0; i < contacts_[k].eq.size(); ++i) f[contacts_[k].eq[i]] -= contacts_[k].shape[i] * P[k];
 }
 
 void CoupledRun::vehicle_forces(std::size_t v, const std::vector<double>& P_hat, const std::vector<double>& s,
@@ -259,7 +234,7 @@ void CoupledRun::solve_iterative(const Eigen::VectorXd& rhs_b, const std::vector
     previous_residual = residual;
     f = rhs_b;
     for (std::size_t k = 0; k < contacts_.size(); ++k)
-      for (std::size_t i = 0; i < contacts_[k].eq.size(); ++i) f[contacts_[k].eq[i]] -= w * contacts_[k].n[i] * P[k];
+      for (std::size_t i = 0; i < contacts_[k].eq.size(); ++i) f[contacts_[k].eq[i]] -= w * contacts_[k].shape[i] * P[k];
     bridge_->solve_effective(f, a_b);
     ++stats_.bridge_solves;
     const Eigen::VectorXd u = bridge_int_->predicted_u() + bdt2 * a_b;
@@ -287,7 +262,7 @@ void CoupledRun::solve_monolithic(const Eigen::VectorXd& x0, const std::vector<d
     const Contact& c = contacts_[k];
     if (c.eq.empty()) continue;  // off the deck
     z[k] = Eigen::VectorXd::Zero(bridge_->size());
-    for (std::size_t i = 0; i < c.eq.size(); ++i) z[k] += c.n[i] * influence(c.eq[i]);
+    for (std::size_t i = 0; i < c.eq.size(); ++i) z[k] += c.shape[i] * influence(c.eq[i]);
   }
   std::vector<bool> active(contacts_.size(), true);
   std::vector<double> y0(contacts_.size());
@@ -406,8 +381,12 @@ void CoupledRun::commit(long step, double t) {
   std::vector<double> P(contacts_.size());
   for (std::size_t k = 0; k < contacts_.size(); ++k) P[k] = contacts_[k].force;
   contact_load(P, f);
-  for (const Contact& c : contacts_)
-    if (c.on_deck) add_deck_point_force(map_, c.point, c.force, load_now_);
+  for (const Contact& c : contacts_) {
+    for (std::size_t i = 0; i < c.eq.size(); ++i)
+      if (c.shape[i] != 0) load_now_.free_eq.push_back(c.eq[i]), load_now_.free_value.push_back(-c.shape[i] * c.force);
+    for (std::size_t i = 0; i < c.fixed_index.size(); ++i)
+      load_now_.fixed_index.push_back(c.fixed_index[i]), load_now_.fixed_value.push_back(-c.fixed_shape[i] * c.force);
+  }
   const DynamicState& sb = bridge_int_->finish_step(work_, f);
   if (!sb.u.allFinite())
     throw SolverError("the bridge response became non-finite at step " + std::to_string(step) + ", t = " + std::to_string(t) + " s");

@@ -37,7 +37,7 @@
 namespace trestle::vbi {
 
 // One wheel of one vehicle, at the current step.
-struct Contact {
+struct Contact : DeckPointRows {  // shape, slope, curvature: the deck point under the wheel
   std::size_t vehicle = 0, wheel = 0;
   ContactKind kind = ContactKind::tyre;
   double W = 0;            // static load, N
@@ -47,11 +47,6 @@ struct Contact {
   double position = 0;     // along its lane, m
   double road = 0, road_rate = 0;  // elevation and its time derivative under the wheel
   bool on_deck = false;
-  DeckPoint point;         // where on the deck (empty off it)
-  std::vector<int> eq;     // bridge equations the deck point moves with ...
-  std::vector<double> n;   // ... and its vertical displacement per unit of each
-  std::vector<double> slope;  // ... and the slope of the deck line there, per unit of each
-  std::vector<double> curvature;  // ... and its curvature
   // P depends on the deck through obs . a_bridge (n plus the convective slope and curvature terms).
   std::vector<double> obs;
   double rate = 0;         // d position / dt, m/s

@@ -83,12 +83,18 @@ void target_case() {
   s.n_steps = 2000;
   s.rayleigh = RayleighDamping::from_ratio(0.02, 2 * 3.14159 * 3, 2 * 3.14159 * 30);
 
-  // Bare per-step work: the same matrices, one solve and the products a step needs
-  // (M a, and C v + K u fused as K (u + beta v) + alpha M v).
+  // Bare per-step work: the same matrices over the same equations (those the force can set in
+  // motion), one solve and the products a step needs (M a, and C v + K u fused as
+  // K (u + beta v) + alpha M v).
   const SparseMatrix K = assemble(*model, map, MatrixKind::stiffness), M = assemble(*model, map, MatrixKind::mass);
-  SparseSystem sys(K, M, SparseMatrix(K.rows(), K.cols()), s.rayleigh);
+  const SparseMatrix C(K.rows(), K.cols());
+  const std::vector<bool> excited = excited_by_loads(*model, map, s, K, M, C);
+  SparseSystem sys(K, M, C, s.rayleigh);
+  sys.keep_only(excited);
   sys.factor_effective(1, 0.5 * dt, 0.25 * dt * dt);
   Eigen::VectorXd u = Eigen::VectorXd::Random(map.n_free()), v = u, a = u, rhs(u.size()), x(u.size());
+  for (Eigen::Index i = 0; i < u.size(); ++i)
+    if (!excited[static_cast<std::size_t>(i)]) u[i] = v[i] = a[i] = 0;  // those equations stay at rest
   auto t0 = Clock::now();
   for (int k = 0; k < 2000; ++k) {
     rhs.setZero();
@@ -108,8 +114,9 @@ void target_case() {
   s.n_modes = 20;
   const double modal = run(*model, map, s, mid, &peak_modal);
 
-  std::printf("Five-girder grillage, 20 m span, 200 divisions: %zu DOFs, one moving force, 2000 Newmark steps\n",
-              map.n_free());
+  std::printf("Five-girder grillage, 20 m span, 200 divisions: %zu DOFs (%ld of them excited by the vertical force), "
+              "one moving force, 2000 Newmark steps\n",
+              map.n_free(), static_cast<long>(sys.active_size()));
   std::printf("  bare per-step work (solve + 3 products)  %8.3f s  %7.1f us/step\n", bare, bare / 2 * 1e3);
   std::printf("  direct, factor once                      %8.3f s  %7.1f us/step  (%.2fx the bare work)\n", direct,
               direct / 2 * 1e3, direct / bare);
@@ -131,17 +138,12 @@ void scaling(int n_lines, int n_div, long n_steps) {
   s.dt = 1e-3;
   s.n_steps = n_steps;
   const double before = rss_mib();
-  double factor_mib = 0;
-  {
-    SparseSystem sys(assemble(*model, map, MatrixKind::stiffness), assemble(*model, map, MatrixKind::mass),
-                     SparseMatrix(static_cast<Eigen::Index>(map.n_free()), static_cast<Eigen::Index>(map.n_free())));
-    sys.factor_effective(1, 0.5 * s.dt, 0.25 * s.dt * s.dt);
-    factor_mib = sys.factor_mib();
-  }
-  const int mid = map.equation(model->deck_grid("deck").node[static_cast<std::size_t>(n_lines / 2)][static_cast<std::size_t>(n_div / 2)], Dof::uz);
-  const double direct = run(*model, map, s, mid, nullptr);
-  std::printf("  %8zu DOFs  %6ld steps  direct %8.3f s  %8.1f us/step  peak RSS %7.1f MiB (was %.1f), factor %.1f MiB\n",
-              map.n_free(), n_steps, direct, direct / static_cast<double>(n_steps) * 1e6, rss_mib(), before, factor_mib);
+  const TransientStats st = run_transient(*model, map, s, {});
+  const double direct = st.wall_seconds;
+  std::printf("  %8zu DOFs (%7ld integrated)  %6ld steps  direct %8.3f s  %8.1f us/step  peak RSS %7.1f MiB (was %.1f), "
+              "factor %.1f MiB\n",
+              map.n_free(), st.integrated_equations, n_steps, direct, direct / static_cast<double>(n_steps) * 1e6,
+              rss_mib(), before, st.factor_mib);
 }
 
 }  // namespace

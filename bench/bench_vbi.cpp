@@ -78,6 +78,18 @@ Timing run_bridge_alone(const std::string& name, const std::string& text, const 
   return {st.wall_seconds, 1, st.steps, peak.min};
 }
 
+// This machine's timings vary by up to 2x from run to run (a shared virtual machine): each case
+// runs three times and the fastest run is reported, the usual estimate of the cost itself.
+template <class Run>
+Timing best_of_3(Run run) {
+  Timing best = run();
+  for (int k = 1; k < 3; ++k) {
+    const Timing t = run();
+    if (t.wall < best.wall) best = t;
+  }
+  return best;
+}
+
 void print(const char* what, const Timing& t, long steps) {
   std::printf("  %-36s %8.3f s  %7.1f us/step  %5.2f iterations/step  %6ld bridge solves  peak %.4f mm\n", what, t.wall,
               1e6 * t.wall / static_cast<double>(steps), t.iterations, t.solves, 1e3 * t.peak);
@@ -90,9 +102,9 @@ int main() {
   const std::string lab_path = "examples/seed-lab/lab-crossing.xml";
   std::string lab = read(lab_path), lab_mono = lab;
   replace(lab_mono, "coupling=\"iterative\"", "coupling=\"monolithic\"");
-  std::printf("Seed lab crossing (905 DOFs, 4,500 steps of 1 ms):\n");
-  print("iterative, tolerance 1e-8", run_vbi(lab_path, lab, reg, "@1.5,0,0"), 4500);
-  print("monolithic", run_vbi(lab_path, lab_mono, reg, "@1.5,0,0"), 4500);
+  std::printf("Seed lab crossing (905 DOFs, 455 of them out of plane, 4,500 steps of 1 ms), fastest of 3 runs:\n");
+  print("iterative, tolerance 1e-8", best_of_3([&] { return run_vbi(lab_path, lab, reg, "@1.5,0,0"); }), 4500);
+  print("monolithic", best_of_3([&] { return run_vbi(lab_path, lab_mono, reg, "@1.5,0,0"); }), 4500);
 
   // The highway case: girders of a concrete deck; the truck enters from the approach.
   const std::string head =
@@ -119,9 +131,10 @@ int main() {
   forces += tail;
   replace(forces, "VBI", "");
   const std::string mid = "@15,-2.5,0";
-  std::printf("\nHighway case: 30 m five-girder grillage, 0.25 m mesh, three-axle truck at 20 m/s, 2,500 steps of 1 ms:\n");
-  const Timing it = run_vbi("highway.xml", iterative, reg, mid), mono = run_vbi("highway.xml", monolithic, reg, mid),
-               alone = run_bridge_alone("highway.xml", forces, reg, mid);
+  std::printf("\nHighway case: 30 m five-girder grillage, 0.25 m mesh, three-axle truck at 20 m/s, 2,500 steps of 1 ms, fastest of 3 runs:\n");
+  const Timing it = best_of_3([&] { return run_vbi("highway.xml", iterative, reg, mid); }),
+               mono = best_of_3([&] { return run_vbi("highway.xml", monolithic, reg, mid); }),
+               alone = best_of_3([&] { return run_bridge_alone("highway.xml", forces, reg, mid); });
   print("iterative, tolerance 1e-8", it, 2500);
   print("monolithic", mono, 2500);
   print("bridge alone, axle loads as forces", alone, 2500);

@@ -41,6 +41,9 @@ class ElementChain {
     const double t = std::clamp((s - g.s0) / g.length, 0.0, 1.0);
     return {g.element, g.reversed ? 1 - t : t, (g.reversed ? -1.0 : 1.0) / g.length};
   }
+  void add_elements(std::vector<const Element*>& out) const {
+    for (const auto& g : segments_) out.push_back(g.element);
+  }
   Vec3 position(double s) const {
     const Segment& g = s <= 0 ? segments_.front() : s >= length_ ? segments_.back() : *std::prev(std::upper_bound(
         segments_.begin(), segments_.end(), s, [](double v, const Segment& x) { return v < x.s0; }));
@@ -64,6 +67,11 @@ class BeamLineLane final : public Lane {
     p.parts.push_back({w.element, w.xi, 1.0, w.dxi_ds});
   }
   Vec3 position(double s) const override { return chain_.position(s); }
+  std::vector<const Element*> elements() const override {
+    std::vector<const Element*> out;
+    chain_.add_elements(out);
+    return out;
+  }
 
  private:
   ElementChain chain_;
@@ -90,6 +98,12 @@ class GrillageLane final : public Lane {
     Vec3 x = left_.position(s);
     x[1] = y_;
     return x;
+  }
+  std::vector<const Element*> elements() const override {
+    std::vector<const Element*> out;
+    if (eta_ < 1) left_.add_elements(out);
+    if (eta_ > 0) right_.add_elements(out);
+    return out;
   }
 
  private:

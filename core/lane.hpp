@@ -33,6 +33,8 @@ class Lane {
   virtual void locate(double s, DeckPoint& point) const = 0;
   // Global coordinates of the lane's centre line at s (extended straight beyond its ends).
   virtual Vec3 position(double s) const = 0;
+  // The line elements a point on the lane can lie on.
+  virtual std::vector<const Element*> elements() const = 0;
 };
 
 // The chain of line elements joining node `from` to node `to` (fewest elements). Throws

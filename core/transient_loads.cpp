@@ -60,6 +60,25 @@ void TransientLoads::evaluate_case(const std::string& load_case, SparseLoad& out
     if (load.load_case == load_case) add_dof(map_, load.node, load.dof, load.value, out);
 }
 
+void TransientLoads::add_loaded_equations(std::vector<int>& eqs) const {
+  for (const auto& load : model_.loads())
+    if (const int eq = map_.equation(load.node, load.dof); eq >= 0) eqs.push_back(eq);
+  for (const auto& m : model_.moving_loads()) add_lane_equations(map_, m->lane(), eqs);
+}
+
+void add_lane_equations(const DofMap& map, const Lane& lane, std::vector<int>& eqs) {
+  // Two points an element reach all of its nonzero shape functions (Hermite's vanish only at
+  // the ends).
+  DeckPoint p;
+  DeckPointRows rows;
+  for (const Element* e : lane.elements())
+    for (const double xi : {0.3, 0.7}) {
+      p.parts = {{e, xi, 1.0, 1.0}};
+      deck_point_rows(map, p, rows);
+      eqs.insert(eqs.end(), rows.eq.begin(), rows.eq.end());
+    }
+}
+
 void deck_point_rows(const DofMap& map, const DeckPoint& p, DeckPointRows& r) {
   r.eq.clear(), r.shape.clear(), r.slope.clear(), r.curvature.clear();
   r.fixed_index.clear(), r.fixed_shape.clear();

@@ -45,6 +45,10 @@ struct AttachedMass : DeckPointRows {
   double acceleration = 0;  // s'', m/s^2
 };
 
+// Appends every free equation that a point on `lane` can load or observe (the nonzero rows of
+// deck_point_rows anywhere along it).
+void add_lane_equations(const DofMap& map, const Lane& lane, std::vector<int>& eqs);
+
 // Adds the work-equivalent nodal loads N' F of a downward force at a deck point (free DOFs and,
 // for a point over a support, fixed ones).
 void add_deck_point_force(const DofMap& map, const DeckPoint& point, double force_down, SparseLoad& out);
@@ -57,6 +61,8 @@ class TransientLoads {
   // The moving masses on the deck at time t.
   void attached_masses(double t, std::vector<AttachedMass>& out) const;
   bool has_moving_masses() const { return has_masses_; }
+  // Every free equation a load of the model can reach, at any time and in any load case.
+  void add_loaded_equations(std::vector<int>& eqs) const;
   // Static loads of one case (reference values, no time function), for an initial state.
   void evaluate_case(const std::string& load_case, SparseLoad& out) const;
 

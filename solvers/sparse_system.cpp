@@ -1,6 +1,8 @@
 #include "solvers/sparse_system.hpp"
 
 #include <Eigen/Dense>
+#include <stdexcept>
+#include <string>
 
 namespace trestle {
 
@@ -50,12 +52,49 @@ void SparseSystem::add_stiffness_times(const Eigen::VectorXd& x, double s, Eigen
   for (const auto& m : attached_) add_shape(m, s * m.mass * convective_u(m, x), y);
 }
 
+void SparseSystem::keep_only(const std::vector<bool>& active) {
+  at_rest_.clear();
+  for (std::size_t i = 0; i < active.size(); ++i)
+    if (!active[i]) at_rest_.push_back(static_cast<int>(i));
+  if (at_rest_.empty()) return;
+  const auto keep = [&](Eigen::Index i, Eigen::Index j, double v) {
+    if (v != 0 && active[static_cast<std::size_t>(i)] != active[static_cast<std::size_t>(j)])
+      throw std::logic_error("SparseSystem::keep_only: the dropped equations are coupled to the kept ones");
+    return active[static_cast<std::size_t>(i)] && active[static_cast<std::size_t>(j)];
+  };
+  K_.prune(keep), M_.prune(keep), C_.prune(keep);
+  has_damping_ = C_.nonZeros() > 0;
+}
+
+void SparseSystem::check_at_rest(const Eigen::VectorXd& b) const {
+  for (const int eq : at_rest_)
+    if (b[eq] != 0)
+      throw std::logic_error("SparseSystem: equation " + std::to_string(eq) +
+                             " was dropped as never loaded, but a right-hand side loads it");
+}
+
+void SparseSystem::add_unit_rest(SparseMatrix& A) const {
+  if (at_rest_.empty()) return;
+  std::vector<Eigen::Triplet<double, int>> ones;
+  for (const int eq : at_rest_) ones.emplace_back(eq, eq, 1.0);
+  SparseMatrix I(A.rows(), A.cols());
+  I.setFromTriplets(ones.begin(), ones.end());
+  A += I;
+}
+
+SparseMatrix SparseSystem::stiffness_with_unit_rest() const {
+  SparseMatrix A = K_;
+  add_unit_rest(A);
+  return A;
+}
+
 void SparseSystem::factor_effective(double cm, double cc, double ck) {
   cm_ = cm, cc_ = cc, ck_ = ck;
   // cm M + cc (C + alpha M + beta K) + ck K
   SparseMatrix A = (ck + cc * rayleigh_.beta) * K_;
   if (cm != 0 || cc * rayleigh_.alpha != 0) A += (cm + cc * rayleigh_.alpha) * M_;
   if (cc != 0 && has_damping_) A += cc * C_;
+  add_unit_rest(A);  // keeps the dropped equations' solution at zero
   A.makeCompressed();
   factor_.factor(A);
   ++factorizations_;
@@ -88,6 +127,7 @@ void SparseSystem::update_woodbury() {
                        ck_ * (m.speed * m.speed * m.curvature[k] + m.acceleration * m.slope[k]));
     }
   }
+  for (Eigen::Index j = 0; j < r; ++j) check_at_rest(U.col(j));
   woodbury_Z_ = factor_.solve(U);
   Eigen::MatrixXd S = Eigen::MatrixXd::Identity(r, r);
   for (Eigen::Index i = 0; i < r; ++i)
@@ -98,6 +138,7 @@ void SparseSystem::update_woodbury() {
 }
 
 void SparseSystem::solve_effective(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
+  check_at_rest(b);
   factor_.solve(b, x);
   if (woodbury_Z_.size() == 0) return;
   // (A + U V')^-1 b = A^-1 b - Z (I + V' Z)^-1 V' A^-1 b, Z = A^-1 U

@@ -29,6 +29,16 @@ class SparseSystem final : public SecondOrderSystem {
   void factor_effective(double cm, double cc, double ck) override;
   void solve_effective(const Eigen::VectorXd& b, Eigen::VectorXd& x) const override;
 
+  // Drops the equations outside `active` (mask over all equations), which must be decoupled
+  // from the active ones and stay at rest: see excited_equations(). The products and the factor
+  // then cost only the active part; a solve whose right-hand side loads a dropped equation
+  // throws std::logic_error, since that would break the assumption.
+  void keep_only(const std::vector<bool>& active);
+  // K with a unit diagonal on the dropped equations: nonsingular wherever K was, for a static
+  // solution under loads on the kept ones.
+  SparseMatrix stiffness_with_unit_rest() const;
+  Eigen::Index active_size() const { return size() - static_cast<Eigen::Index>(at_rest_.size()); }
+
   // Point masses that move with the deck for the coming step (replaces the previous set).
   void attach_masses(const std::vector<AttachedMass>& masses);
   // How many times the effective matrix was factored (the benchmark reports it).
@@ -51,7 +61,10 @@ class SparseSystem final : public SecondOrderSystem {
   std::vector<std::vector<double>> woodbury_V_;  // their rows v_j, aligned with each mass's eq
   Eigen::MatrixXd woodbury_S_;  // (I + V' A^-1 U)^-1
   int factorizations_ = 0;
+  std::vector<int> at_rest_;  // equations dropped by keep_only()
   void update_woodbury();
+  void check_at_rest(const Eigen::VectorXd& b) const;
+  void add_unit_rest(SparseMatrix& A) const;
 };
 
 }  // namespace trestle

@@ -7,11 +7,22 @@
 #include "core/assembly.hpp"
 #include "solvers/cholmod_factor.hpp"
 #include "solvers/dense_system.hpp"
+#include "solvers/excited_equations.hpp"
 #include "solvers/modal_solver.hpp"
 #include "solvers/sparse_system.hpp"
 #include "solvers/static_solver.hpp"
 
 namespace trestle {
+
+std::vector<bool> excited_by_loads(const Model& model, const DofMap& map, const TransientSettings& s,
+                                   const SparseMatrix& K, const SparseMatrix& M, const SparseMatrix& C) {
+  std::vector<int> seeds;
+  TransientLoads(model, map, s.gravity).add_loaded_equations(seeds);
+  for (auto [eq, value] : s.initial.displacement) seeds.push_back(eq);
+  for (auto [eq, value] : s.initial.velocity) seeds.push_back(eq);
+  const SparseMatrix* matrices[] = {&K, &M, &C};
+  return excited_equations(matrices, seeds);
+}
 
 namespace {
 
@@ -98,8 +109,10 @@ TransientStats run_direct(const Model& model, const DofMap& map, const Transient
   SparseMatrix K = assemble(model, map, MatrixKind::stiffness);
   SparseMatrix M = assemble(model, map, MatrixKind::mass);
   SparseMatrix C = assemble(model, map, MatrixKind::damping);
-  SparseSystem sys(std::move(K), std::move(M), std::move(C), s.rayleigh);
   const TransientLoads loads(model, map, s.gravity);
+  const std::vector<bool> excited = excited_by_loads(model, map, s, K, M, C);
+  SparseSystem sys(std::move(K), std::move(M), std::move(C), s.rayleigh);
+  sys.keep_only(excited);
   const auto n = sys.size();
 
   SparseLoad load;
@@ -132,6 +145,8 @@ TransientStats run_direct(const Model& model, const DofMap& map, const Transient
   TransientStats stats;
   stats.steps = s.n_steps;
   stats.factorizations = sys.factorizations();
+  stats.integrated_equations = sys.active_size();
+  stats.factor_mib = sys.factor_mib();
   return stats;
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/assembly.hpp"
 #include "core/dof_map.hpp"
 #include "core/model.hpp"
 #include "core/transient_loads.hpp"
@@ -79,8 +80,15 @@ struct TransientStats {
   double wall_seconds = 0;
   int factorizations = 0;  // of the effective matrix (direct method)
   int n_modes = 0;         // modal method
+  long integrated_equations = 0;  // direct method: those the loads can set in motion
+  double factor_mib = 0;          // direct method: the effective matrix's factor
   std::vector<double> modal_frequencies_hz, modal_damping_ratios;
 };
+
+// The equations that the loads and initial state of `settings` can set in motion
+// (excited_equations.hpp); the direct method integrates only these.
+std::vector<bool> excited_by_loads(const Model& model, const DofMap& map, const TransientSettings& settings,
+                                   const SparseMatrix& K, const SparseMatrix& M, const SparseMatrix& C);
 
 // Throws SolverError naming the step and time when the response becomes non-finite.
 TransientStats run_transient(const Model& model, const DofMap& map, const TransientSettings& settings,

@@ -6,6 +6,7 @@
 
 #include "core/assembly.hpp"
 #include "solvers/cholmod_factor.hpp"
+#include "solvers/excited_equations.hpp"
 #include "solvers/static_solver.hpp"
 
 namespace trestle::vbi {
@@ -44,7 +45,16 @@ CoupledRun::CoupledRun(const Model& model, const DofMap& map, const VbiProblem& 
     throw ModelError("moving masses of <moving_load> cannot be combined with vehicles; use a moving_mass vehicle type");
   SparseMatrix K = assemble(model, map, MatrixKind::stiffness), M = assemble(model, map, MatrixKind::mass);
   SparseMatrix C = assemble(model, map, MatrixKind::damping);
+  // Only the deck motion the wheels and loads can excite is integrated (excited_equations.hpp).
+  std::vector<int> seeds;
+  other_loads_.add_loaded_equations(seeds);
+  for (const VehiclePlacement& v : problem.vehicles)
+    for (const auto& lane : v.wheel_lanes) add_lane_equations(map, *lane, seeds);
+  const SparseMatrix* matrices[] = {&K, &M, &C};
+  const std::vector<bool> excited = excited_equations(matrices, seeds);
   bridge_ = std::make_unique<SparseSystem>(std::move(K), std::move(M), std::move(C), s.rayleigh);
+  bridge_->keep_only(excited);
+
   bridge_int_ = std::make_unique<GeneralizedAlpha>(*bridge_, s.dt, s.integrator);
   const auto n = static_cast<std::size_t>(map.n_free());
   influence_limit_ = std::max<std::size_t>(64, static_cast<std::size_t>(3e7) / std::max<std::size_t>(1, n));
@@ -256,13 +266,16 @@ void CoupledRun::solve_monolithic(const Eigen::VectorXd& x0, const std::vector<d
                                   const std::vector<double>& s) {
   const double w = 1 - settings_.integrator.alpha_f;
   const auto nc = static_cast<Eigen::Index>(contacts_.size());
-  // Deck-point responses: z_k = A_b^-1 N_k' from the cached unit-force responses.
-  std::vector<Eigen::VectorXd> z(contacts_.size());
-  for (std::size_t k = 0; k < contacts_.size(); ++k) {
-    const Contact& c = contacts_[k];
-    if (c.eq.empty()) continue;  // off the deck
-    z[k] = Eigen::VectorXd::Zero(bridge_->size());
-    for (std::size_t i = 0; i < c.eq.size(); ++i) z[k] += c.shape[i] * influence(c.eq[i]);
+  // G_kl = obs_k . A_b^-1 N_l': the deck acceleration seen by contact k under a unit force at
+  // contact l, from the cached unit-force responses (no full-length vector is formed).
+  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(nc, nc);
+  for (Eigen::Index l = 0; l < nc; ++l) {
+    const Contact& d = contacts_[static_cast<std::size_t>(l)];
+    for (std::size_t j = 0; j < d.eq.size(); ++j) {
+      const Eigen::VectorXd& z = influence(d.eq[j]);
+      for (Eigen::Index k = 0; k < nc; ++k) G(k, l) += d.shape[j] * dot(contacts_[static_cast<std::size_t>(k)].eq,
+                                                                         contacts_[static_cast<std::size_t>(k)].obs, z);
+    }
   }
   std::vector<bool> active(contacts_.size(), true);
   std::vector<double> y0(contacts_.size());
@@ -284,7 +297,7 @@ void CoupledRun::solve_monolithic(const Eigen::VectorXd& x0, const std::vector<d
       for (Eigen::Index l = 0; l < nc; ++l) {
         const auto lu = static_cast<std::size_t>(l);
         if (!active[lu]) continue;
-        double g = z[lu].size() ? dot(c.eq, c.obs, z[lu]) : 0.0;
+        double g = G(k, l);
         const Contact& d = contacts_[lu];
         if (d.vehicle == c.vehicle && c.dof >= 0 && d.dof >= 0) g += vr.A_inv(c.dof, d.dof);
         A(k, l) += s[ku] * w * g;
@@ -293,23 +306,25 @@ void CoupledRun::solve_monolithic(const Eigen::VectorXd& x0, const std::vector<d
     P = A.partialPivLu().solve(rhs);
     // Active set: wheels in tension leave; separated wheels whose deck would press on them land.
     bool changed = false;
-    Eigen::VectorXd a_b = x0;
-    for (std::size_t l = 0; l < contacts_.size(); ++l)
-      if (z[l].size() && P[static_cast<Eigen::Index>(l)] != 0) a_b -= w * P[static_cast<Eigen::Index>(l)] * z[l];
-    std::vector<double> y;
-    deck_acceleration(a_b, y);
+    const Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(y0.data(), nc) - w * (G * P);
     for (std::size_t k = 0; k < contacts_.size(); ++k) {
       if (contacts_[k].kind != ContactKind::tyre) continue;
       const Contact& c = contacts_[k];
       const VehicleRun& vr = *vehicles_[c.vehicle];
       double a_w = vr.b[c.dof];
       for (std::size_t j : vr.contacts) a_w += w * vr.A_inv(c.dof, contacts_[j].dof) * P[static_cast<Eigen::Index>(j)];
-      const double trial = P_hat[k] + s[k] * (y[k] - a_w);
+      const double trial = P_hat[k] + s[k] * (y[static_cast<Eigen::Index>(k)] - a_w);
       if (active[k] && trial < 0) active[k] = false, changed = true;
       else if (!active[k] && trial > 0) active[k] = true, changed = true;
     }
-    work_ = a_b;
     settled = !changed;
+  }
+  // The deck's acceleration: x0 less the responses to the contact forces.
+  work_ = x0;
+  for (Eigen::Index l = 0; l < nc; ++l) {
+    const Contact& d = contacts_[static_cast<std::size_t>(l)];
+    if (P[l] == 0) continue;
+    for (std::size_t j = 0; j < d.eq.size(); ++j) work_ -= (w * P[l] * d.shape[j]) * influence(d.eq[j]);
   }
   // A wheel out of contact carries exactly 0; rigid contacts (moving masses) are bilateral.
   for (std::size_t k = 0; k < contacts_.size(); ++k) contacts_[k].force = P[static_cast<Eigen::Index>(k)];
@@ -328,7 +343,7 @@ void CoupledRun::initialize() {
   load_now_.scatter(f_other_);
   std::vector<Eigen::VectorXd> u_v(vehicles_.size());
   CholmodFactor K;
-  if (coupling_.initial_static) factor_stiffness(bridge_->K(), map_, K);
+  if (coupling_.initial_static) factor_stiffness(bridge_->stiffness_with_unit_rest(), map_, K);
   // Vehicles settle on the deck (and, for a static start, the deck deflects under them, which
   // moves the wheels: a fixed point of a few rounds).
   for (int round = 0; round < 200; ++round) {
@@ -377,7 +392,8 @@ void CoupledRun::commit(long step, double t) {
   // Bridge: the load that acted, for the next step's alpha_f term and for the observers'
   // reactions (load_now_ holds the other loads at t; the contact forces join it, those over a
   // support going straight into it).
-  Eigen::VectorXd f = f_other_;
+  Eigen::VectorXd& f = f_commit_;
+  f = f_other_;
   std::vector<double> P(contacts_.size());
   for (std::size_t k = 0; k < contacts_.size(); ++k) P[k] = contacts_[k].force;
   contact_load(P, f);
@@ -428,7 +444,6 @@ CoupledStats CoupledRun::run(std::span<StepObserver* const> bridge_observers, st
   report_ = {0, settings_.t0, 0, 0, true};
   notify(0, settings_.t0);
   std::vector<double> P_hat, s;
-  const auto n = bridge_->size();
   Eigen::VectorXd rhs_b, x0;
   for (long step = 1; step <= settings_.n_steps; ++step) {
     const double t = settings_.t0 + static_cast<double>(step) * settings_.dt;
@@ -436,7 +451,7 @@ CoupledStats CoupledRun::run(std::span<StepObserver* const> bridge_observers, st
     report_.t = t;
     update_kinematics(t);
     other_loads_.evaluate(t, load_now_);
-    f_other_ = Eigen::VectorXd::Zero(n);
+    f_other_.setZero();
     load_now_.scatter(f_other_);
     rhs_b = bridge_int_->step_rhs(f_other_);
     for (auto& v : vehicles_) {

@@ -137,7 +137,7 @@ class CoupledRun {
   CoupledStats stats_;
   std::map<int, Eigen::VectorXd> influence_;
   std::size_t influence_limit_;
-  Eigen::VectorXd f_other_, work_;
+  Eigen::VectorXd f_other_, f_commit_, work_;
 };
 
 }  // namespace trestle::vbi

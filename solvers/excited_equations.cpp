@@ -1,0 +1,38 @@
+#include "solvers/excited_equations.hpp"
+
+#include <numeric>
+
+namespace trestle {
+
+namespace {
+// Union-find over the equations, with path halving.
+int root(std::vector<int>& parent, int i) {
+  while (parent[static_cast<std::size_t>(i)] != i) {
+    auto& p = parent[static_cast<std::size_t>(i)];
+    p = parent[static_cast<std::size_t>(p)];
+    i = p;
+  }
+  return i;
+}
+}  // namespace
+
+std::vector<bool> excited_equations(std::span<const SparseMatrix* const> matrices, const std::vector<int>& seeds) {
+  const auto n = matrices.empty() ? Eigen::Index{0} : matrices.front()->rows();
+  std::vector<int> parent(static_cast<std::size_t>(n));
+  std::iota(parent.begin(), parent.end(), 0);
+  for (const SparseMatrix* A : matrices)
+    for (Eigen::Index j = 0; j < A->outerSize(); ++j)
+      for (SparseMatrix::InnerIterator it(*A, j); it; ++it)
+        if (it.value() != 0) {
+          const int a = root(parent, static_cast<int>(it.row())), b = root(parent, static_cast<int>(it.col()));
+          if (a != b) parent[static_cast<std::size_t>(a)] = b;
+        }
+  std::vector<bool> root_excited(static_cast<std::size_t>(n), false);
+  for (const int s : seeds) root_excited[static_cast<std::size_t>(root(parent, s))] = true;
+  std::vector<bool> mask(static_cast<std::size_t>(n));
+  for (Eigen::Index i = 0; i < n; ++i)
+    mask[static_cast<std::size_t>(i)] = root_excited[static_cast<std::size_t>(root(parent, static_cast<int>(i)))];
+  return mask;
+}
+
+}  // namespace trestle

@@ -1,0 +1,19 @@
+#pragma once
+// Which equations a load can set in motion. A linear system that starts at rest and is loaded
+// only on some equations moves only in the connected components of its coupling graph (the
+// nonzero entries of K, M and C) that contain them; every other equation stays exactly at rest.
+// A flat grillage loaded vertically is the common case: its in-plane DOFs (ux, uy, rz) never
+// move, and integrating without them halves the work of every step.
+
+#include <span>
+#include <vector>
+
+#include "core/assembly.hpp"
+
+namespace trestle {
+
+// mask[eq] is true when eq shares a component with one of `seeds`. Entries that are exactly
+// zero do not couple (a frame element aligned with an axis stores them).
+std::vector<bool> excited_equations(std::span<const SparseMatrix* const> matrices, const std::vector<int>& seeds);
+
+}  // namespace trestle

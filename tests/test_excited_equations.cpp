@@ -1,0 +1,138 @@
+// The direct method integrates only the equations the loads can set in motion. On a flat
+// grillage loaded vertically those are the out-of-plane DOFs; the result must equal a run over
+// every equation, and a load on a dropped equation must be caught, not ignored.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "core/dof_map.hpp"
+#include "core/transient_loads.hpp"
+#include "solvers/excited_equations.hpp"
+#include "solvers/generalized_alpha.hpp"
+#include "solvers/sparse_system.hpp"
+#include "solvers/transient.hpp"
+#include "test_support.hpp"
+
+using namespace trestle;
+
+namespace {
+
+// A 3 m x 0.8 m steel plate as a five-line grillage, pinned and roller-supported near its ends.
+std::string plate(const std::string& extra) {
+  return test::in_model(
+      "<material id=\"steel\" E=\"2.06e11\" nu=\"0.3\" density=\"7850\"/>\n"
+      "<grillage id=\"plate\" length=\"3.0\" width=\"0.8\" n_lines=\"5\" n_div=\"12\" thickness=\"0.012\" "
+      "material=\"steel\"><support x=\"0.1\" type=\"pin\"/><support x=\"2.9\" type=\"roller\"/></grillage>\n" +
+      extra);
+}
+
+TransientSettings settings(long steps) {
+  TransientSettings s;
+  s.dt = 1e-3;
+  s.n_steps = steps;
+  s.rayleigh = RayleighDamping::from_ratio(0.03, 2 * M_PI * 3, 2 * M_PI * 30);
+  return s;
+}
+
+struct Trace final : StepObserver {
+  int eq;
+  std::vector<double> u;
+  explicit Trace(int e) : eq(e) {}
+  void observe(const ResponseView& r) override { u.push_back(r.displacement(eq)); }
+};
+
+// The same run over every equation: no reduction, the loads applied step by step here.
+std::vector<double> full_run(const Model& model, const DofMap& map, const TransientSettings& s, int eq) {
+  SparseSystem sys(assemble(model, map, MatrixKind::stiffness), assemble(model, map, MatrixKind::mass),
+                   assemble(model, map, MatrixKind::damping), s.rayleigh);
+  const TransientLoads loads(model, map, s.gravity);
+  const auto n = sys.size();
+  SparseLoad l;
+  std::vector<AttachedMass> masses;
+  auto load_at = [&](double t) {
+    loads.evaluate(t, l);
+    Eigen::VectorXd f = Eigen::VectorXd::Zero(n);
+    l.scatter(f);
+    loads.attached_masses(t, masses);
+    sys.attach_masses(masses);
+    return f;
+  };
+  GeneralizedAlpha ga(sys, s.dt, s.integrator);
+  ga.initialize(0, Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n), load_at(0));
+  std::vector<double> u{ga.state().u[eq]};
+  for (long k = 1; k <= s.n_steps; ++k) {
+    ga.solve_step(load_at(static_cast<double>(k) * s.dt));
+    ga.commit();
+    u.push_back(ga.state().u[eq]);
+  }
+  return u;
+}
+
+}  // namespace
+
+TEST_CASE("a vertical load on a flat grillage excites exactly its out-of-plane DOFs") {
+  const Deck d = test::deck(plate("<nodal_load node=\"@1.5,0,0\" fz=\"-100\"/>\n"));
+  const DofMap map(*d.model);
+  const SparseMatrix K = assemble(*d.model, map, MatrixKind::stiffness), M = assemble(*d.model, map, MatrixKind::mass);
+  const SparseMatrix* matrices[] = {&K, &M};
+  const std::vector<bool> mask = excited_equations(matrices, {map.equation(d.model->node_index("@1.5,0,0"), Dof::uz)});
+  long excited = 0;
+  for (std::size_t eq = 0; eq < mask.size(); ++eq) {
+    const Dof dof = map.free_dof(eq).dof;
+    const bool out_of_plane = dof == Dof::uz || dof == Dof::rx || dof == Dof::ry;
+    CHECK(mask[eq] == out_of_plane);
+    excited += mask[eq];
+  }
+  CHECK(excited > 0);
+  CHECK(excited < static_cast<long>(mask.size()));
+}
+
+TEST_CASE("integrating only the excited equations equals integrating all of them") {
+  // A moving force and a moving mass (its convective terms go through the Woodbury update).
+  const std::string load = GENERATE(std::string("force=\"800\""), std::string("mass=\"40\""));
+  const Deck d = test::deck(plate("<moving_load id=\"P\" grillage=\"plate\" offset=\"0.1\" speed=\"3\" start=\"-0.2\" " +
+                                  load + "/>\n"));
+  const DofMap map(*d.model);
+  const TransientSettings s = settings(600);
+  const int mid = map.equation(d.model->node_index("@1.5,0,0"), Dof::uz);
+  Trace trace(mid);
+  StepObserver* obs[] = {&trace};
+  const TransientStats st = run_transient(*d.model, map, s, obs);
+  CHECK(st.integrated_equations < static_cast<long>(map.n_free()));
+  const std::vector<double> reference = full_run(*d.model, map, s, mid);
+  REQUIRE(reference.size() == trace.u.size());
+  double peak = 0, error = 0;
+  for (std::size_t k = 0; k < reference.size(); ++k) {
+    peak = std::max(peak, std::abs(reference[k]));
+    error = std::max(error, std::abs(reference[k] - trace.u[k]));
+  }
+  CHECK(peak > 1e-5);
+  CHECK(error <= 1e-10 * peak);
+}
+
+TEST_CASE("a load in the plane of the grillage brings the in-plane DOFs back into the run") {
+  const Deck d = test::deck(plate("<nodal_load node=\"@1.5,0,0\" fz=\"-100\" fx=\"50\"/>\n"));
+  const DofMap map(*d.model);
+  const TransientStats st = run_transient(*d.model, map, settings(5), {});
+  CHECK(st.integrated_equations == static_cast<long>(map.n_free()));
+}
+
+TEST_CASE("a right-hand side on a dropped equation is an error, not a silent zero") {
+  const Deck d = test::deck(plate(""));
+  const DofMap map(*d.model);
+  SparseSystem sys(assemble(*d.model, map, MatrixKind::stiffness), assemble(*d.model, map, MatrixKind::mass),
+                   assemble(*d.model, map, MatrixKind::damping));
+  const int uz = map.equation(d.model->node_index("@1.5,0,0"), Dof::uz);
+  const int ux = map.equation(d.model->node_index("@1.5,0,0"), Dof::ux);
+  const SparseMatrix& K = sys.K();
+  const SparseMatrix* matrices[] = {&K};
+  sys.keep_only(excited_equations(matrices, {uz}));
+  sys.factor_effective(1, 0, 0.25e-6);
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(sys.size()), x;
+  b[uz] = 1;
+  sys.solve_effective(b, x);
+  CHECK(x[ux] == 0);
+  b[ux] = 1;
+  CHECK_THROWS_AS(sys.solve_effective(b, x), std::logic_error);
+}

@@ -95,6 +95,7 @@ class Model {
   const std::vector<std::shared_ptr<const MovingLoad>>& moving_loads() const { return moving_loads_; }
   std::shared_ptr<const TimeFunction> time_function(std::string_view id, const SourceLocation& where = {}) const;
   const DeckGrid& deck_grid(std::string_view id, const SourceLocation& where = {}) const;
+  const std::map<std::string, DeckGrid, std::less<>>& deck_grids() const { return grids_; }
   std::size_t n_nodes() const { return nodes_.size(); }
 
   // Lookups that throw InputError at `where` when the id is unknown. A node reference may

@@ -78,6 +78,18 @@ struct RecorderSpec {
   SourceLocation where;
 };
 
+// <recorders><paraview>: VTK files of the structure, the deck surfaces, the vehicles and the
+// mode shapes, for ParaView.
+struct ParaviewSettings {
+  bool given = false;    // the deck has <paraview>
+  bool enabled = true;
+  int every = 0;         // write every k-th step; 0: the smallest k that writes at most max_frames
+  double t_start = -1e300, t_end = 1e300;
+  double vehicle_exaggeration = 1;  // of the vehicle bodies' motion
+  static constexpr long max_frames = 250;
+  SourceLocation where;
+};
+
 struct Deck {
   std::string path;
   std::string title;
@@ -89,6 +101,7 @@ struct Deck {
   RayleighDeckSettings rayleigh;
   std::vector<std::pair<int, double>> modal_damping;  // (1-based mode, ratio)
   std::vector<RecorderSpec> recorders;
+  ParaviewSettings paraview;
 };
 
 // Reads and validates a deck, building its model with the classes in `registries`. Throws

@@ -130,11 +130,28 @@ std::shared_ptr<Schema> recorder_schema(const char* name, const char* doc, bool 
   return s;
 }
 
+std::shared_ptr<Schema> paraview_schema() {
+  auto s = std::make_shared<Schema>(
+      "paraview",
+      "VTK files for ParaView, written with --out into OUT/paraview/: the structure and each grillage's deck surface "
+      "(transient, run), the vehicles (run), the mode shapes (modal). Without this element they are written too, "
+      "with the defaults.");
+  s->add(ParamSpec::boolean("enabled", "Write them at all.").defaults_to("true"));
+  s->add(ParamSpec::integer("every", "Write every k-th step (0: the smallest k that writes at most 250 frames).")
+             .defaults_to("0").at_least(0));
+  s->add(ParamSpec::real("start", "s", "Write no step before this time.").optional());
+  s->add(ParamSpec::real("end", "s", "Write no step after this time.").optional());
+  s->add(ParamSpec::real("vehicle_exaggeration", "-", "Factor on the vehicle bodies' motion (bounce, pitch, roll) as drawn.")
+             .defaults_to("1").positive());
+  return s;
+}
+
 Schema recorders_schema() {
   Schema s("recorders", "Histories written by trestle transient, one CSV file each, and a summary of their peaks.");
   s.children.push_back({"node_history", recorder_schema("node_history", "Displacement, velocity or acceleration of DOFs of a node.", true, false), 0, -1});
   s.children.push_back({"reaction_history", recorder_schema("reaction_history", "Support reactions (K u + C v + M a - f on fixed DOFs) of a node.", true, false), 0, -1});
   s.children.push_back({"element_forces", recorder_schema("element_forces", "Elastic end forces of an element in its local axes (N, Vy, Vz, T, My, Mz at each end for frame3d).", false, true), 0, -1});
+  s.children.push_back({"paraview", paraview_schema(), 0, 1});
   return s;
 }
 
@@ -437,10 +454,26 @@ void read_dynamics(const ItemInput& analysis, Deck& deck) {
     deck.modal_damping.emplace_back(static_cast<int>(m->params.integer("mode")), m->params.real("zeta"));
 }
 
+void read_paraview(const ItemInput& in, ParaviewSettings& out) {
+  const auto& p = in.params;
+  out.given = true;
+  out.where = in.where;
+  out.enabled = p.boolean("enabled");
+  out.every = static_cast<int>(p.integer("every"));
+  if (p.has("start")) out.t_start = p.real("start");
+  if (p.has("end")) out.t_end = p.real("end");
+  if (out.t_end < out.t_start) throw InputError(p.where("end"), "paraview: end must not come before start");
+  out.vehicle_exaggeration = p.real("vehicle_exaggeration");
+}
+
 void read_recorders(const ItemInput& recorders, Deck& deck) {
   std::set<std::string> names;
   for (const ItemInput& c : recorders.children) {
     const auto& p = c.params;
+    if (c.tag == "paraview") {
+      read_paraview(c, deck.paraview);
+      continue;
+    }
     RecorderSpec r;
     r.type = c.tag;
     r.name = p.text("name");

@@ -35,3 +35,5 @@ add_test(NAME "deck reference is current"
 add_test(NAME "cli reports bad input in one line"
          COMMAND ${CMAKE_COMMAND} -DTRESTLE=$<TARGET_FILE:trestle> -DSOURCE=${PROJECT_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
+trestle_test(test_paraview)
+target_link_libraries(test_paraview PRIVATE trestle::vbi trestle::vtk VTK::IOXML pugixml::pugixml)

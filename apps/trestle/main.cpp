@@ -11,6 +11,8 @@
 #include "io/deck.hpp"
 #include "io/result_files.hpp"
 #include "io/schema_doc.hpp"
+#include "io/vtk/mode_shape_files.hpp"
+#include "paraview_options.hpp"
 #include "reports.hpp"
 #include "plugins/vbi/register_vbi.hpp"
 #include "run_command.hpp"
@@ -50,7 +52,8 @@ int run_static(const std::string& deck_path, const std::string& out_dir, const R
   return 0;
 }
 
-int run_modal(const std::string& deck_path, int n_modes, const std::string& out_dir, const Registries& reg) {
+int run_modal(const std::string& deck_path, int n_modes, const std::string& out_dir,
+              const app::ParaviewOverrides& paraview, const Registries& reg) {
   const Deck deck = read_deck(deck_path, reg);
   const DofMap map(*deck.model);
   app::print_model_summary(std::cout, deck, map);
@@ -62,6 +65,8 @@ int run_modal(const std::string& deck_path, int n_modes, const std::string& out_
   const ModalResult r = solve_modal(*deck.model, map, o);
   app::print_modal_report(std::cout, deck, r);
   if (!out_dir.empty()) print_written(write_modal_results(out_dir, *deck.model, map, r));
+  if (const app::ParaviewPlan plan = app::plan_paraview(deck, paraview, out_dir, 0); plan.write)
+    print_written(write_mode_shape_files(plan.dir, *deck.model, map, r));
   return 0;
 }
 
@@ -84,6 +89,19 @@ int main(int argc, char** argv) {
   cli.require_subcommand(1);
   std::string deck, out_dir, schema_out;
   int n_modes = 0;
+  app::ParaviewOverrides paraview;
+  // ParaView output goes with --out; these adjust it.
+  auto paraview_options = [&paraview](CLI::App* c, bool time_series, bool vehicles) {
+    c->add_flag("--no-paraview", paraview.off, "Do not write the ParaView (VTK) files");
+    if (time_series) {
+      c->add_option("--paraview-every", paraview.every, "Write every k-th step (default: the deck's, else at most 250 frames)")
+          ->check(CLI::Range(1, 1 << 30));
+      c->add_option("--paraview-window", paraview.window, "Write only steps with T0 <= t <= T1")->expected(2);
+    }
+    if (vehicles)
+      c->add_option("--vehicle-exaggeration", paraview.exaggeration, "Factor on the vehicle bodies' drawn motion")
+          ->check(CLI::PositiveNumber);
+  };
 
   auto* check = cli.add_subcommand("check", "Read and validate a deck, print a model summary");
   check->add_option("DECK", deck, "Input deck (XML)")->required();
@@ -96,15 +114,18 @@ int main(int argc, char** argv) {
   modal->add_option("DECK", deck, "Input deck (XML)")->required();
   modal->add_option("--modes", n_modes, "Number of lowest modes (default: the deck's <modal n_modes>, else 6)")
       ->check(CLI::Range(1, 10000));
-  modal->add_option("--out", out_dir, "Directory for CSV results (frequencies, mode shapes)");
+  modal->add_option("--out", out_dir, "Directory for CSV results (frequencies, mode shapes) and paraview/");
+  paraview_options(modal, false, false);
 
   auto* transient = cli.add_subcommand("transient", "Time-history analysis: direct or modal, Newmark or generalized-alpha");
   transient->add_option("DECK", deck, "Input deck (XML) with <analysis><transient>")->required();
-  transient->add_option("--out", out_dir, "Directory for the recorders' CSV files and peaks.csv");
+  transient->add_option("--out", out_dir, "Directory for the recorders' CSV files, peaks.csv and paraview/");
+  paraview_options(transient, true, false);
 
   auto* run = cli.add_subcommand("run", "The main job: vehicles crossing the bridge (vehicle-bridge interaction)");
   run->add_option("DECK", deck, "Input deck (XML) with <vehicle>s, <analysis><transient> and <vbi>")->required();
-  run->add_option("--out", out_dir, "Directory for histories (CSV), events.csv, summary.json and summary.md");
+  run->add_option("--out", out_dir, "Directory for histories (CSV), events.csv, summary.json, summary.md and paraview/");
+  paraview_options(run, true, true);
 
   auto* schema = cli.add_subcommand("schema", "Print the deck reference generated from the parameter schemas (Markdown)");
   schema->add_option("--out", schema_out, "Write to this file instead of standard output");
@@ -114,9 +135,9 @@ int main(int argc, char** argv) {
     const Registries reg = builtin_registries();
     if (*check) return run_check(deck, reg);
     if (*stat) return run_static(deck, out_dir, reg);
-    if (*modal) return run_modal(deck, n_modes, out_dir, reg);
-    if (*run) return app::run_vbi_command(deck, out_dir, reg);
-    if (*transient) return app::run_transient_command(deck, out_dir, reg);
+    if (*modal) return run_modal(deck, n_modes, out_dir, paraview, reg);
+    if (*run) return app::run_vbi_command(deck, out_dir, paraview, reg);
+    if (*transient) return app::run_transient_command(deck, out_dir, paraview, reg);
     if (*schema) return run_schema(schema_out, reg);
   } catch (const InputError& e) {
     std::cerr << "trestle: input error: " << e.what() << "\n";

@@ -3,17 +3,21 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 
 #include "core/dof_map.hpp"
 #include "io/deck.hpp"
 #include "io/recorders.hpp"
 #include "io/transient_setup.hpp"
+#include "io/vtk/structure_series.hpp"
 #include "plugins/vbi/vbi_results.hpp"
+#include "plugins/vbi/vehicle_series.hpp"
 #include "reports.hpp"
 
 namespace trestle::app {
 
-int run_vbi_command(const std::string& deck_path, const std::string& out_dir, const Registries& registries) {
+int run_vbi_command(const std::string& deck_path, const std::string& out_dir, const ParaviewOverrides& paraview,
+                    const Registries& registries) {
   const Deck deck = read_deck(deck_path, registries);
   const auto* problem = deck.model->find_extension<vbi::VbiProblem>();
   if (!problem || problem->vehicles.empty())
@@ -31,6 +35,16 @@ int run_vbi_command(const std::string& deck_path, const std::string& out_dir, co
   for (auto& r : bridge_recorders) bridge_obs.push_back(r.get());
   std::vector<vbi::VbiObserver*> vbi_obs;
   for (auto& r : run_histories) vbi_obs.push_back(r.get());
+
+  const ParaviewPlan plan = plan_paraview(deck, paraview, out_dir, settings.n_steps);
+  std::unique_ptr<StructureSeries> structure_vtk;
+  std::unique_ptr<vbi::VehicleSeries> vehicle_vtk;
+  if (plan.write) {
+    structure_vtk = std::make_unique<StructureSeries>(*deck.model, map, plan.dir, plan.schedule);
+    vehicle_vtk = std::make_unique<vbi::VehicleSeries>(plan.dir, plan.schedule, plan.vehicle_exaggeration);
+    bridge_obs.push_back(structure_vtk.get());
+    vbi_obs.push_back(vehicle_vtk.get());
+  }
 
   vbi::CoupledRun run(*deck.model, map, *problem, settings);
   vbi::RunSummary summary;
@@ -76,6 +90,11 @@ int run_vbi_command(const std::string& deck_path, const std::string& out_dir, co
     for (const HistoryRecorder* h : histories) std::cout << "  wrote " << h->write_csv(out_dir) << "\n";
     std::cout << "  wrote " << vbi::write_events(out_dir, run) << "\n";
     for (const auto& f : vbi::write_summary(out_dir, summary, run, histories)) std::cout << "  wrote " << f << "\n";
+  }
+  if (structure_vtk) {
+    std::vector<std::string> files = structure_vtk->finish();
+    files.push_back(vehicle_vtk->finish());
+    print_paraview(files, structure_vtk->frames(), plan);
   }
   return 0;
 }

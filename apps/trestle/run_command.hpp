@@ -2,10 +2,12 @@
 #include <string>
 
 #include "core/registries.hpp"
+#include "paraview_options.hpp"
 
 namespace trestle::app {
 // trestle run DECK [--out DIR]: the vehicle-bridge crossing of the deck's <vehicle>s with the
 // <analysis><transient> time step and the <vbi> coupling; prints the peaks, DAFs and lift-offs,
-// and writes the histories, events and summary to DIR.
-int run_vbi_command(const std::string& deck_path, const std::string& out_dir, const Registries& registries);
+// and writes the histories, events and summary to DIR, and the ParaView files to DIR/paraview.
+int run_vbi_command(const std::string& deck_path, const std::string& out_dir, const ParaviewOverrides& paraview,
+                    const Registries& registries);
 }  // namespace trestle::app

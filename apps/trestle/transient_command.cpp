@@ -6,11 +6,13 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 
 #include "core/dof_map.hpp"
 #include "io/deck.hpp"
 #include "io/recorders.hpp"
 #include "io/transient_setup.hpp"
+#include "io/vtk/structure_series.hpp"
 #include "plugins/vbi/vbi_problem.hpp"
 #include "reports.hpp"
 #include "solvers/transient.hpp"
@@ -50,7 +52,8 @@ class Progress final : public StepObserver {
 
 }  // namespace
 
-int run_transient_command(const std::string& deck_path, const std::string& out_dir, const Registries& registries) {
+int run_transient_command(const std::string& deck_path, const std::string& out_dir, const ParaviewOverrides& paraview,
+                          const Registries& registries) {
   const Deck deck = read_deck(deck_path, registries);
   if (!deck.transient.given)
     throw InputError({deck_path, 0, 0}, "the deck has no <analysis><transient .../></analysis> to run");
@@ -65,6 +68,12 @@ int run_transient_command(const std::string& deck_path, const std::string& out_d
   std::vector<StepObserver*> observers;
   for (auto& r : recorders) observers.push_back(r.get());
   observers.push_back(&progress);
+  const ParaviewPlan plan = plan_paraview(deck, paraview, out_dir, s.n_steps);
+  std::unique_ptr<StructureSeries> vtk;
+  if (plan.write) {
+    vtk = std::make_unique<StructureSeries>(*deck.model, map, plan.dir, plan.schedule);
+    observers.push_back(vtk.get());
+  }
 
   const TransientStats stats = run_transient(*deck.model, map, s, observers);
   std::printf("\nTransient analysis: %s, %s, dt = %g s, %ld steps to t = %g s\n",
@@ -92,6 +101,7 @@ int run_transient_command(const std::string& deck_path, const std::string& out_d
     for (const auto& r : recorders) std::cout << "  wrote " << r->write_csv(out_dir) << "\n";
     std::cout << "  wrote " << write_peaks_csv(out_dir, recorders) << "\n";
   }
+  if (vtk) print_paraview(vtk->finish(), vtk->frames(), plan);
   return 0;
 }
 

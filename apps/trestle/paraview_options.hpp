@@ -1,0 +1,32 @@
+#pragma once
+// ParaView output of a command: the deck's <paraview> settings, overridden from the command
+// line, resolved into what to write and where (OUT/paraview/).
+
+#include <string>
+#include <vector>
+
+#include "io/deck.hpp"
+#include "io/vtk/pvd_collection.hpp"
+
+namespace trestle::app {
+
+struct ParaviewOverrides {
+  bool off = false;           // --no-paraview
+  int every = -1;             // --paraview-every K
+  std::vector<double> window; // --paraview-window T0 T1
+  double exaggeration = 0;    // --vehicle-exaggeration F
+};
+
+struct ParaviewPlan {
+  bool write = false;
+  std::string dir;
+  FrameSchedule schedule;
+  double vehicle_exaggeration = 1;
+};
+
+// Written when there is an output directory, unless the deck or the command line turns it off.
+ParaviewPlan plan_paraview(const Deck& deck, const ParaviewOverrides& cli, const std::string& out_dir, long n_steps);
+// Prints the collections written and how to open them.
+void print_paraview(const std::vector<std::string>& collections, std::size_t frames, const ParaviewPlan& plan);
+
+}  // namespace trestle::app

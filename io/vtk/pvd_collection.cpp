@@ -1,0 +1,71 @@
+#include "io/vtk/pvd_collection.hpp"
+
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLPolyDataWriter.h>
+#include <vtkXMLUnstructuredGridWriter.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <pugixml.hpp>
+#include <stdexcept>
+
+namespace trestle {
+
+namespace {
+template <class Writer>
+void write_with(vtkDataObject* data, const std::string& path) {
+  auto w = vtkSmartPointer<Writer>::New();
+  w->SetInputData(data);
+  w->SetFileName(path.c_str());
+  w->SetDataModeToAppended();
+  w->EncodeAppendedDataOff();  // raw binary: smaller and faster than base64
+  w->SetCompressorTypeToZLib();
+  if (w->Write() != 1) throw std::runtime_error("cannot write the VTK file '" + path + "'");
+}
+}  // namespace
+
+void write_vtk_xml(vtkDataObject* data, const std::string& path) {
+  if (vtkUnstructuredGrid::SafeDownCast(data)) write_with<vtkXMLUnstructuredGridWriter>(data, path);
+  else if (vtkPolyData::SafeDownCast(data)) write_with<vtkXMLPolyDataWriter>(data, path);
+  else throw std::logic_error("write_vtk_xml: only unstructured grids and poly data are written");
+}
+
+PvdSeries::PvdSeries(std::string dir, std::string name, std::string extension)
+    : dir_(std::move(dir)), name_(std::move(name)), extension_(std::move(extension)) {
+  std::filesystem::create_directories(std::filesystem::path(dir_) / name_);
+}
+
+void PvdSeries::write(vtkDataObject* data, double t) {
+  char file[64];
+  std::snprintf(file, sizeof file, "_%06zu.", entries_.size());
+  const std::string relative = name_ + "/" + name_ + file + extension_;
+  write_vtk_xml(data, dir_ + "/" + relative);
+  entries_.emplace_back(t, relative);
+}
+
+std::string PvdSeries::write_collection() const {
+  pugi::xml_document doc;
+  auto root = doc.append_child("VTKFile");
+  root.append_attribute("type") = "Collection";
+  root.append_attribute("version") = "0.1";
+  root.append_attribute("byte_order") = "LittleEndian";
+  auto collection = root.append_child("Collection");
+  for (const auto& [t, file] : entries_) {
+    auto d = collection.append_child("DataSet");
+    d.append_attribute("timestep") = t;
+    d.append_attribute("part") = 0;
+    d.append_attribute("file") = file.c_str();
+  }
+  const std::string path = dir_ + "/" + name_ + ".pvd";
+  if (!doc.save_file(path.c_str(), "  ")) throw std::runtime_error("cannot write '" + path + "'");
+  return path;
+}
+
+bool FrameSchedule::due(long step, double t) const {
+  const double tol = 1e-9 * std::max(1.0, std::abs(t));
+  return step % every == 0 && t >= t_start - tol && t <= t_end + tol;
+}
+
+}  // namespace trestle

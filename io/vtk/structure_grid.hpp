@@ -1,0 +1,46 @@
+#pragma once
+// The model as ParaView sees it: nodes as points, elements as cells (a line for a two-node
+// element, a vertex for a one-node one) with their id and type, and every grillage also as a
+// deck surface, quads between its longitudinal lines. Response arrays are refilled for each
+// written frame on the same geometry.
+
+#include <vtkSmartPointer.h>
+#include <vtkUnstructuredGrid.h>
+
+#include <Eigen/Core>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/dof_map.hpp"
+#include "core/model.hpp"
+
+namespace trestle {
+
+class StructureGrid {
+ public:
+  StructureGrid(const Model& model, const DofMap& map);
+
+  // Point arrays `name` (translation) and `name_rotation` from a value per free equation
+  // (fixed DOFs read zero): value(eq) -> double. Three components each, in global axes.
+  void set_node_vectors(const std::string& name, const std::function<double(int eq)>& value, bool rotations);
+  // Cell arrays end_forces_1 and end_forces_2 (N, Vy, Vz, T, My, Mz in the element's axes)
+  // for the beams (frame3d, beam2d: N, Vz, My); zero for other elements.
+  void set_end_forces(const std::function<double(int eq)>& displacement);
+  // Copies the structure's point arrays to the deck surfaces (same nodes).
+  void update_surfaces();
+
+  vtkUnstructuredGrid* structure() const { return grid_; }
+  // One surface per grillage, named by the grillage's id.
+  const std::vector<std::pair<std::string, vtkSmartPointer<vtkUnstructuredGrid>>>& surfaces() const { return surfaces_; }
+
+ private:
+  const Model& model_;
+  const DofMap& map_;
+  vtkSmartPointer<vtkUnstructuredGrid> grid_;
+  std::vector<std::pair<std::string, vtkSmartPointer<vtkUnstructuredGrid>>> surfaces_;
+  std::vector<std::vector<std::size_t>> surface_nodes_;  // model node of each surface point
+  std::vector<std::vector<int>> element_eqs_;            // equation of each element DOF, -1 fixed
+};
+
+}  // namespace trestle

@@ -1,0 +1,32 @@
+#pragma once
+// A step observer that writes the structure (and each grillage's deck surface) for ParaView:
+// one .vtu a written step with displacement, rotation, velocity and acceleration at the nodes
+// and the beams' end forces, and one .pvd a series with the simulated times.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "io/vtk/pvd_collection.hpp"
+#include "io/vtk/structure_grid.hpp"
+#include "solvers/transient.hpp"
+
+namespace trestle {
+
+class StructureSeries final : public StepObserver {
+ public:
+  // Writes into DIR (structure.pvd, deck_ID.pvd and their folders).
+  StructureSeries(const Model& model, const DofMap& map, const std::string& dir, FrameSchedule schedule);
+  void observe(const ResponseView& response) override;
+  // Writes the collections; returns their paths.
+  std::vector<std::string> finish();
+  std::size_t frames() const { return structure_.size(); }
+
+ private:
+  StructureGrid grid_;
+  FrameSchedule schedule_;
+  PvdSeries structure_;
+  std::vector<PvdSeries> surfaces_;
+};
+
+}  // namespace trestle

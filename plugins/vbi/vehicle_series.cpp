@@ -1,0 +1,165 @@
+#include "plugins/vbi/vehicle_series.hpp"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIntArray.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkStringArray.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace trestle::vbi {
+
+namespace {
+
+constexpr int disc_points = 16;
+
+struct Extent {
+  double x0 = 1e300, x1 = -1e300, y = 0;
+};
+
+Extent extent(const VehicleModel& v) {
+  Extent e;
+  for (const auto& w : v.spec().wheels) {
+    e.x0 = std::min(e.x0, w.x), e.x1 = std::max(e.x1, w.x);
+    e.y = std::max(e.y, std::abs(w.y));
+  }
+  return e;
+}
+
+// The deck's deflection under a wheel (zero off the deck).
+double deck_deflection(const Contact& c, const Eigen::VectorXd& u_bridge) {
+  double z = 0;
+  for (std::size_t i = 0; i < c.eq.size(); ++i) z += c.shape[i] * u_bridge[c.eq[i]];
+  return z;
+}
+
+struct Frame {
+  vtkSmartPointer<vtkPoints> points = vtkSmartPointer<vtkPoints>::New();
+  vtkSmartPointer<vtkCellArray> polys = vtkSmartPointer<vtkCellArray>::New();
+  vtkSmartPointer<vtkIntArray> part = vtkSmartPointer<vtkIntArray>::New(), vehicle = vtkSmartPointer<vtkIntArray>::New(),
+                               wheel = vtkSmartPointer<vtkIntArray>::New(),
+                               in_contact = vtkSmartPointer<vtkIntArray>::New();
+  vtkSmartPointer<vtkDoubleArray> force = vtkSmartPointer<vtkDoubleArray>::New();
+  // Per point, the deck deflection it rides on (0, 0, dz): warping the vehicles by it times
+  // (W - 1) keeps them on a deck warped by W.
+  vtkSmartPointer<vtkDoubleArray> deck_dz = vtkSmartPointer<vtkDoubleArray>::New();
+  vtkIdType point(double x, double y, double z, double dz) {
+    const double v[3] = {0, 0, dz};
+    deck_dz->InsertNextTuple(v);
+    return points->InsertNextPoint(x, y, z);
+  }
+  void cell(const std::vector<vtkIdType>& ids, int p, int v, int w, double f, int contact) {
+    polys->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+    part->InsertNextValue(p), vehicle->InsertNextValue(v), wheel->InsertNextValue(w);
+    force->InsertNextValue(f), in_contact->InsertNextValue(contact);
+  }
+};
+
+}  // namespace
+
+double drawn_wheel_radius(const VehicleModel& vehicle) {
+  const Extent e = extent(vehicle);
+  return std::clamp(0.12 * std::max(e.x1 - e.x0, 2 * e.y), 0.03, 0.55);
+}
+
+VehicleSeries::VehicleSeries(const std::string& dir, FrameSchedule schedule, double body_exaggeration)
+    : schedule_(schedule), exaggeration_(body_exaggeration), series_(dir, "vehicles", "vtp") {}
+
+void VehicleSeries::observe(const CoupledRun& run) {
+  if (!schedule_.due(run.report().step, run.time())) return;
+  const double t = run.time();
+  const Eigen::VectorXd& ub = run.bridge_state().u;
+  Frame f;
+  f.points->SetDataTypeToDouble();
+  f.deck_dz->SetNumberOfComponents(3);
+  auto ids = vtkSmartPointer<vtkStringArray>::New();
+  ids->SetName("vehicle_ids");
+  std::size_t first_contact = 0;
+  for (std::size_t v = 0; v < run.problem().vehicles.size(); ++v) {
+    const VehiclePlacement& p = run.problem().vehicles[v];
+    const VehicleModel& vm = *p.model;
+    ids->InsertNextValue(p.id);
+    const Eigen::VectorXd& uv = run.vehicle_state(v).u;
+    // Heading from wheel 0's lane; the body's centre from wheel 0's place in the body.
+    const double s0 = p.wheel_position(0, t);
+    const Vec3 a = p.wheel_lanes[0]->position(s0), b = p.wheel_lanes[0]->position(s0 + 0.01);
+    Eigen::Vector2d fwd(b[0] - a[0], b[1] - a[1]);
+    fwd.normalize();
+    if (p.backward) fwd = -fwd;
+    const Eigen::Vector2d left(-fwd[1], fwd[0]);
+    const WheelSpec& w0 = vm.spec().wheels[0];
+    const Eigen::Vector2d centre = Eigen::Vector2d(a[0], a[1]) - w0.x * fwd - w0.y * left;
+    const double z_ref = a[2], R = drawn_wheel_radius(vm);
+    const Extent e = extent(vm);
+    const double overhang = 0.25 * std::max(e.x1 - e.x0, 0.2), half_width = std::max(0.8 * e.y, 0.5 * R);
+    const double bottom = 2 * R, top = bottom + 0.6 * half_width;
+    double mean_deflection = 0, mean_road = 0;  // a vehicle without DOFs rides on its contacts
+    for (std::size_t k = 0; k < vm.n_wheels(); ++k) {
+      mean_deflection += deck_deflection(run.contacts()[first_contact + k], ub);
+      mean_road += run.contacts()[first_contact + k].road;
+    }
+    mean_deflection /= static_cast<double>(std::max<std::size_t>(1, vm.n_wheels()));
+    mean_road /= static_cast<double>(std::max<std::size_t>(1, vm.n_wheels()));
+
+    // Body: a box whose corners move with bounce, pitch and roll (exaggerated).
+    const vtkIdType base = f.points->GetNumberOfPoints();
+    for (int corner = 0; corner < 8; ++corner) {
+      const double x = (corner & 1) ? e.x1 + overhang : e.x0 - overhang;
+      const double y = (corner & 2) ? half_width : -half_width;
+      const double h = (corner & 4) ? top : bottom;
+      const double dz = vm.n_dofs() > 0 ? exaggeration_ * vm.body_point(x, y).dot(uv) : mean_deflection + mean_road;
+      const Eigen::Vector2d xy = centre + x * fwd + y * left;
+      f.point(xy[0], xy[1], z_ref + h + dz, mean_deflection);
+    }
+    const int faces[6][4] = {{0, 1, 3, 2}, {4, 6, 7, 5}, {0, 4, 5, 1}, {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 5, 7, 3}};
+    for (const auto& face : faces)
+      f.cell({base + face[0], base + face[1], base + face[2], base + face[3]}, 0, static_cast<int>(v), -1, 0.0, -1);
+
+    // Wheels: discs in the vertical plane of travel, standing on the deck unless lifted off.
+    for (std::size_t k = 0; k < vm.n_wheels(); ++k) {
+      const Contact& c = run.contacts()[first_contact + k];
+      const Vec3 at = p.wheel_lanes[k]->position(c.position);
+      const double deflection = deck_deflection(c, ub), z_deck = deflection + c.road;
+      double gap = 0;
+      if (c.kind == ContactKind::tyre && !c.in_contact && c.kt > 0)
+        gap = std::max(0.0, uv[c.dof] - z_deck - c.W / c.kt);
+      const double zc = at[2] + z_deck + gap + R;
+      std::vector<vtkIdType> disc;
+      for (int j = 0; j < disc_points; ++j) {
+        const double phi = 2 * std::numbers::pi * j / disc_points;
+        const Eigen::Vector2d xy = Eigen::Vector2d(at[0], at[1]) + R * std::cos(phi) * fwd;
+        disc.push_back(f.point(xy[0], xy[1], zc + R * std::sin(phi), deflection));
+      }
+      f.cell(disc, 1, static_cast<int>(v), static_cast<int>(k), c.force, c.in_contact ? 1 : 0);
+    }
+    first_contact += vm.n_wheels();
+  }
+  auto data = vtkSmartPointer<vtkPolyData>::New();
+  data->SetPoints(f.points);
+  data->SetPolys(f.polys);
+  f.part->SetName("part");
+  f.vehicle->SetName("vehicle");
+  f.wheel->SetName("wheel");
+  f.force->SetName("contact_force");
+  f.in_contact->SetName("in_contact");
+  for (vtkDataArray* a : std::initializer_list<vtkDataArray*>{f.part, f.vehicle, f.wheel, f.force, f.in_contact})
+    data->GetCellData()->AddArray(a);
+  f.deck_dz->SetName("deck_deflection");
+  data->GetPointData()->AddArray(f.deck_dz);
+  data->GetFieldData()->AddArray(ids);
+  auto scale = vtkSmartPointer<vtkDoubleArray>::New();
+  scale->SetName("body_exaggeration");
+  scale->InsertNextValue(exaggeration_);
+  data->GetFieldData()->AddArray(scale);
+  series_.write(data, t);
+}
+
+}  // namespace trestle::vbi

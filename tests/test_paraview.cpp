@@ -1,0 +1,254 @@
+// ParaView output read back with VTK's own readers: counts, array names and sizes, the times in
+// the .pvd collections, and values against the CSV recorders and the structure itself.
+#include <catch2/catch.hpp>
+
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLPolyDataReader.h>
+#include <vtkXMLUnstructuredGridReader.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <pugixml.hpp>
+#include <sstream>
+
+#include "core/dof_map.hpp"
+#include "io/recorders.hpp"
+#include "io/transient_setup.hpp"
+#include "io/vtk/mode_shape_files.hpp"
+#include "io/vtk/structure_series.hpp"
+#include "plugins/vbi/register_vbi.hpp"
+#include "plugins/vbi/vehicle_series.hpp"
+#include "test_support.hpp"
+
+using namespace trestle;
+using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
+namespace fs = std::filesystem;
+
+namespace {
+
+const Registries& registries() {
+  static const Registries r = [] {
+    Registries x;
+    register_core_items(x);
+    register_elements(x);
+    vbi::register_vbi(x);
+    return x;
+  }();
+  return r;
+}
+
+std::string fresh_dir(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("trestle_test_paraview_" + name);
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p.string();
+}
+
+// (time, file) of every data set in a .pvd collection.
+std::vector<std::pair<double, std::string>> collection(const std::string& pvd) {
+  pugi::xml_document doc;
+  REQUIRE(doc.load_file(pvd.c_str()));
+  std::vector<std::pair<double, std::string>> out;
+  for (auto d : doc.child("VTKFile").child("Collection").children("DataSet"))
+    out.emplace_back(d.attribute("timestep").as_double(), fs::path(pvd).parent_path() / d.attribute("file").as_string());
+  return out;
+}
+
+vtkSmartPointer<vtkUnstructuredGrid> read_vtu(const std::string& path) {
+  auto r = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
+  r->SetFileName(path.c_str());
+  r->Update();
+  REQUIRE(r->GetErrorCode() == 0);
+  return r->GetOutput();
+}
+
+vtkSmartPointer<vtkPolyData> read_vtp(const std::string& path) {
+  auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+  r->SetFileName(path.c_str());
+  r->Update();
+  REQUIRE(r->GetErrorCode() == 0);
+  return r->GetOutput();
+}
+
+vtkDataArray* array(vtkDataSetAttributes* data, const char* name, int components, vtkIdType tuples) {
+  vtkDataArray* a = data->GetArray(name);
+  INFO("array " << name);
+  REQUIRE(a != nullptr);
+  CHECK(a->GetNumberOfComponents() == components);
+  CHECK(a->GetNumberOfTuples() == tuples);
+  return a;
+}
+
+// The lab plate (5 lines, 30 divisions) under a force crossing its middle lane.
+const char* plate_crossing = R"(<trestle version="1"><model>
+  <material id="steel" E="2.06e11" nu="0.3" density="7850"/>
+  <grillage id="plate" length="3.0" width="0.8" n_lines="5" n_div="30" thickness="0.012" material="steel">
+    <support x="0.1" type="pin"/><support x="2.9" type="roller"/></grillage>
+  <moving_load id="P" grillage="plate" offset="0" speed="5" start="0" force="400"/>
+</model><analysis><transient dt="0.001" duration="0.5"/></analysis>
+<recorders>
+  <node_history name="mid" node="@1.5,0,0" dofs="uz"/>
+  <element_forces name="forces" element="plate.L3.15"/>
+</recorders></trestle>)";
+
+}  // namespace
+
+TEST_CASE("a transient run's structure and deck surface files read back with the recorders' values") {
+  const Deck d = test::deck(plate_crossing);
+  const DofMap map(*d.model);
+  const TransientSettings s = transient_settings(d, map, {});
+  auto recorders = make_recorders(d, map, {});
+  const std::string dir = fresh_dir("transient");
+  FrameSchedule schedule{25, 0.1, 0.4};
+  StructureSeries vtk(*d.model, map, dir, schedule);
+  std::vector<StepObserver*> obs{recorders[0].get(), recorders[1].get(), &vtk};
+  run_transient(*d.model, map, s, obs);
+  vtk.finish();
+
+  // Every 25th step from 0.1 s to 0.4 s: 13 frames, at their simulated times.
+  const auto frames = collection(dir + "/structure.pvd");
+  REQUIRE(frames.size() == 13);
+  for (std::size_t k = 0; k < frames.size(); ++k) CHECK_THAT(frames[k].first, WithinAbs(0.1 + 0.025 * k, 1e-12));
+
+  const std::size_t mid = d.model->node_index("@1.5,0,0");
+  const Element& member = d.model->element("plate.L3.15");
+  vtkIdType member_cell = 0;
+  while (d.model->elements()[static_cast<std::size_t>(member_cell)].get() != &member) ++member_cell;
+  const auto n_points = static_cast<vtkIdType>(d.model->n_nodes());
+  const auto n_cells = static_cast<vtkIdType>(d.model->elements().size());
+  const auto& mid_rows = recorders[0]->rows();
+  const auto& force_rows = recorders[1]->rows();
+  for (const auto& [t, file] : frames) {
+    const auto grid = read_vtu(file);
+    CHECK(grid->GetNumberOfPoints() == n_points);
+    CHECK(grid->GetNumberOfCells() == n_cells);
+    vtkDataArray* u = array(grid->GetPointData(), "displacement", 3, n_points);
+    array(grid->GetPointData(), "displacement_rotation", 3, n_points);
+    array(grid->GetPointData(), "velocity", 3, n_points);
+    array(grid->GetPointData(), "acceleration", 3, n_points);
+    array(grid->GetCellData(), "element_index", 1, n_cells);
+    array(grid->GetCellData(), "element_type", 1, n_cells);
+    vtkDataArray* end1 = array(grid->GetCellData(), "end_forces_1", 6, n_cells);
+    // The recorders' rows are every step from t = 0: the frame's row is t / dt.
+    const auto row = static_cast<std::size_t>(std::lround(t / s.dt));
+    REQUIRE(mid_rows[row][0] == Approx(t));
+    CHECK(u->GetComponent(static_cast<vtkIdType>(mid), 2) == mid_rows[row][1]);
+    for (int c = 0; c < 6; ++c) CHECK(end1->GetComponent(member_cell, c) == force_rows[row][1 + static_cast<std::size_t>(c)]);
+  }
+  CHECK(mid_rows[static_cast<std::size_t>(std::lround(0.3 / s.dt))][1] < -1e-4);  // the plate did deflect
+
+  // The deck surface: quads between the 5 lines, on the same nodes and with the same values.
+  const auto surfaces = collection(dir + "/deck_plate.pvd");
+  REQUIRE(surfaces.size() == frames.size());
+  const DeckGrid& grid = d.model->deck_grid("plate");
+  const auto stations = static_cast<vtkIdType>(grid.stations.size());
+  const auto surface = read_vtu(surfaces[6].second);
+  CHECK(surface->GetNumberOfPoints() == 5 * stations);
+  CHECK(surface->GetNumberOfCells() == 4 * (stations - 1));
+  const auto structure = read_vtu(frames[6].second);
+  vtkDataArray* us = array(surface->GetPointData(), "displacement", 3, 5 * stations);
+  for (vtkIdType line = 0; line < 5; ++line)
+    for (vtkIdType st = 0; st < stations; ++st) {
+      const auto node = static_cast<vtkIdType>(grid.node[static_cast<std::size_t>(line)][static_cast<std::size_t>(st)]);
+      CHECK(us->GetComponent(line * stations + st, 2) ==
+            structure->GetPointData()->GetArray("displacement")->GetComponent(node, 2));
+    }
+}
+
+TEST_CASE("vehicles stand on the displaced deck in the ParaView files") {
+  // The lab crossing for 1.2 s; at t = 0.95 s every wheel (0.25 m either side of the centre of
+  // mass, at 0.45 m) is over a node of the plate.
+  std::ifstream in(test::source_path("examples/seed-lab/lab-crossing.xml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string deck_text = text.str();
+  deck_text.replace(deck_text.find("duration=\"4.5\""), 14, "duration=\"1.2\"");
+  const Deck d = read_deck_text(test::source_path("examples/seed-lab/lab-crossing.xml"), deck_text, registries());
+  const DofMap map(*d.model);
+  const TransientSettings s = transient_settings(d, map, resolve_rayleigh(d, map));
+  const std::string dir = fresh_dir("vehicles");
+  const FrameSchedule schedule{50};
+  StructureSeries structure(*d.model, map, dir, schedule);
+  vbi::VehicleSeries vehicles(dir, schedule);
+  StepObserver* bridge_obs[] = {&structure};
+  vbi::VbiObserver* vbi_obs[] = {&vehicles};
+  vbi::CoupledRun run(*d.model, map, *d.model->find_extension<vbi::VbiProblem>(), s);
+  run.run(bridge_obs, vbi_obs);
+  structure.finish();
+  vehicles.finish();
+
+  const auto frames = collection(dir + "/vehicles.pvd");
+  REQUIRE(frames.size() == 25);
+  CHECK(frames[19].first == Approx(0.95));
+  const auto car = read_vtp(frames[19].second);
+  const auto bridge = read_vtu(collection(dir + "/structure.pvd")[19].second);
+  // One body box (6 faces) and four wheel discs (16 points each).
+  REQUIRE(car->GetNumberOfCells() == 10);
+  array(car->GetCellData(), "part", 1, 10);
+  vtkDataArray* force = array(car->GetCellData(), "contact_force", 1, 10);
+  vtkDataArray* contact = array(car->GetCellData(), "in_contact", 1, 10);
+  array(car->GetPointData(), "deck_deflection", 3, car->GetNumberOfPoints());
+  const auto& vm = *d.model->find_extension<vbi::VbiProblem>()->vehicles[0].model;
+  double total = 0;
+  for (vtkIdType w = 0; w < 4; ++w) {
+    const vtkIdType cell = 6 + w;
+    CHECK(contact->GetComponent(cell, 0) == 1);
+    total += force->GetComponent(cell, 0);
+    // The lowest point of the disc is on the deck: at the displaced node under the wheel.
+    double lowest[3] = {0, 0, 1e300};
+    vtkIdList* ids = car->GetCell(cell)->GetPointIds();
+    for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i) {
+      double p[3];
+      car->GetPoint(ids->GetId(i), p);
+      if (p[2] < lowest[2]) std::copy(p, p + 3, lowest);
+    }
+    const std::size_t node = d.model->node_at({lowest[0], lowest[1], 0.0}, 1e-9);
+    REQUIRE(node != Model::npos);
+    const double deck_z = bridge->GetPointData()->GetArray("displacement")->GetComponent(static_cast<vtkIdType>(node), 2);
+    CHECK(deck_z < -1e-4);
+    CHECK_THAT(lowest[2], WithinAbs(deck_z, 1e-12));
+  }
+  // The wheel forces carry the vehicle's weight, give or take its dynamics.
+  CHECK_THAT(total, WithinRel(vm.total_mass() * 9.81, 0.2));
+}
+
+TEST_CASE("mode shapes for ParaView: every shape, the frequencies, and an animation of each mode") {
+  const Deck d = test::deck(plate_crossing);
+  const DofMap map(*d.model);
+  ModalOptions o;
+  o.n_modes = 4;
+  const ModalResult r = solve_modal(*d.model, map, o);
+  const std::string dir = fresh_dir("modes");
+  write_mode_shape_files(dir, *d.model, map, r);
+  const auto modes = read_vtu(dir + "/modes.vtu");
+  const auto n = static_cast<vtkIdType>(d.model->n_nodes());
+  const std::size_t mid = d.model->node_index("@1.5,0,0");
+  const int mid_uz = map.equation(mid, Dof::uz);
+  vtkDataArray* f = modes->GetFieldData()->GetArray("frequency_hz");
+  REQUIRE(f != nullptr);
+  REQUIRE(f->GetNumberOfTuples() == 4);
+  for (int k = 0; k < 4; ++k) {
+    CHECK(f->GetComponent(k, 0) == r.frequency_hz(k));
+    vtkDataArray* shape = array(modes->GetPointData(), ("mode_" + std::to_string(k + 1)).c_str(), 3, n);
+    array(modes->GetPointData(), ("mode_" + std::to_string(k + 1) + "_rotation").c_str(), 3, n);
+    CHECK(shape->GetComponent(static_cast<vtkIdType>(mid), 2) == r.shapes(mid_uz, k));
+  }
+  const auto frames = collection(dir + "/modes_animation.pvd");
+  REQUIRE(frames.size() == 4 * mode_animation_frames);
+  for (std::size_t i = 0; i < frames.size(); ++i)
+    CHECK_THAT(frames[i].first, WithinAbs(1.0 + static_cast<double>(i) / mode_animation_frames, 1e-12));
+  // A quarter cycle into mode 1: displacement = scale * shape.
+  const auto quarter = read_vtu(frames[mode_animation_frames / 4].second);
+  const double scale = quarter->GetFieldData()->GetArray("shape_scale")->GetComponent(0, 0);
+  CHECK(scale > 0);
+  CHECK_THAT(quarter->GetPointData()->GetArray("displacement")->GetComponent(static_cast<vtkIdType>(mid), 2),
+             WithinRel(scale * r.shapes(mid_uz, 0), 1e-12));
+}

@@ -14,6 +14,13 @@ option(TRESTLE_BUILD_TESTS "Build the test suite" ON)
 option(TRESTLE_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 
 include(TrestleDependencies)
+include(GNUInstallDirs)
+
+# The libraries are shared so that plugins loaded at run time resolve against the one kernel
+# the program uses (a static kernel would leave each plugin with its own copy of registries,
+# type information and code). Installed programs find them relative to themselves.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 # Warnings for our own targets only (third-party headers come in as SYSTEM includes).
 add_library(trestle_warnings INTERFACE)
@@ -34,6 +41,7 @@ add_subdirectory(io)
 add_subdirectory(plugins)
 add_subdirectory(apps)
 add_subdirectory(bench)
+include(TrestleInstall)
 
 if(TRESTLE_BUILD_TESTS)
   enable_testing()

@@ -1,4 +1,4 @@
-add_library(trestle_core
+add_library(trestle_core SHARED
   assembly.cpp core_items.cpp dof.cpp load_items.cpp dof_map.cpp errors.cpp lane.cpp model.cpp moving_load.cpp parameter.cpp
   time_function.cpp transient_loads.cpp)
 add_library(trestle::core ALIAS trestle_core)

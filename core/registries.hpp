@@ -5,6 +5,8 @@
 
 #include <functional>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "core/element.hpp"
 #include "core/model.hpp"
@@ -31,6 +33,19 @@ struct Registries {
   Registry<ModelItemType> model_items{"model item"};
   // Items a plugin adds inside <analysis> (its settings, stored with Model::extension()).
   Registry<ModelItemType> analysis_items{"analysis item"};
+  // Canonical paths of the plugins loaded into these registries (core/plugin_loader.hpp).
+  std::vector<std::string> plugins;
+
+  // Moves every class of `other` here as registered by `origin`; adds nothing and throws
+  // InputError naming both parties when any name is already taken.
+  void absorb(Registries&& other, const std::string& origin) {
+    elements.require_free(other.elements, origin);
+    model_items.require_free(other.model_items, origin);
+    analysis_items.require_free(other.analysis_items, origin);
+    elements.absorb(std::move(other.elements), origin);
+    model_items.absorb(std::move(other.model_items), origin);
+    analysis_items.absorb(std::move(other.analysis_items), origin);
+  }
 };
 
 // Nodes, materials, sections, fixed DOFs and nodal loads.

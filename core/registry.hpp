@@ -21,10 +21,20 @@ class Registry {
   // `origin` names who registered the entry ("trestle", a plugin's file) so that a clash
   // can name both parties.
   void add(const std::string& name, Entry entry, const std::string& origin = "trestle") {
-    if (auto it = entries_.find(name); it != entries_.end())
-      throw InputError({}, kind_ + " '" + name + "' is registered twice: by " +
-                               it->second.origin + " and by " + origin);
+    require_free(name, origin);
     entries_.emplace(name, Slot{std::move(entry), origin});
+  }
+
+  // Throws unless every name of `other` is free here, so that absorbing it adds all or nothing.
+  void require_free(const Registry& other, const std::string& origin) const {
+    for (const auto& [name, slot] : other.entries_) require_free(name, origin);
+  }
+
+  // Moves every entry of `other` here, recorded as registered by `origin` (a plugin's file).
+  void absorb(Registry&& other, const std::string& origin) {
+    require_free(other, origin);
+    for (auto& [name, slot] : other.entries_) entries_.emplace(name, Slot{std::move(slot.entry), origin});
+    other.entries_.clear();
   }
 
   const Entry* find(std::string_view name) const {
@@ -53,6 +63,12 @@ class Registry {
 
   const std::string& kind() const { return kind_; }
 
+  // Who registered `name` ("trestle", a plugin's file); empty when it is not registered.
+  std::string origin(std::string_view name) const {
+    auto it = entries_.find(name);
+    return it == entries_.end() ? std::string() : it->second.origin;
+  }
+
   // Entries in name order, for the generated deck reference.
   template <class F>
   void for_each(F&& f) const {
@@ -60,6 +76,11 @@ class Registry {
   }
 
  private:
+  void require_free(const std::string& name, const std::string& origin) const {
+    if (auto it = entries_.find(name); it != entries_.end())
+      throw InputError({}, kind_ + " '" + name + "' is registered twice: by " + it->second.origin + " and by " + origin);
+  }
+
   struct Slot {
     Entry entry;
     std::string origin;

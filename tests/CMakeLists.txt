@@ -35,3 +35,15 @@ add_test(NAME "deck reference is current"
 add_test(NAME "cli reports bad input in one line"
          COMMAND ${CMAKE_COMMAND} -DTRESTLE=$<TARGET_FILE:trestle> -DSOURCE=${PROJECT_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
+
+# The plugin loader, against tiny plugins: one well-formed, one clashing with it, one built for
+# another ABI version, one without entry points.
+foreach(plugin marker_plugin clashing_plugin wrong_abi_plugin no_entry_plugin)
+  add_library(test_${plugin} MODULE plugins/${plugin}.cpp)
+  target_link_libraries(test_${plugin} PRIVATE trestle::core trestle_warnings)
+endforeach()
+trestle_test(test_plugins)
+target_compile_definitions(test_plugins PRIVATE
+  MARKER_PLUGIN="$<TARGET_FILE:test_marker_plugin>" CLASHING_PLUGIN="$<TARGET_FILE:test_clashing_plugin>"
+  WRONG_ABI_PLUGIN="$<TARGET_FILE:test_wrong_abi_plugin>" NO_ENTRY_PLUGIN="$<TARGET_FILE:test_no_entry_plugin>")
+add_dependencies(test_plugins test_marker_plugin test_clashing_plugin test_wrong_abi_plugin test_no_entry_plugin)

@@ -93,6 +93,7 @@ struct Deck {
 
 // Reads and validates a deck, building its model with the classes in `registries`. Throws
 // InputError (file:line:column: message) on any problem in the file or the files it includes.
+// Plugins the deck names (<plugin file=...>) extend a copy of `registries` for this deck only.
 Deck read_deck(const std::string& path, const Registries& registries);
 // The same from text in memory; `name` stands for the file in messages and is the base of
 // relative include paths.

@@ -9,6 +9,7 @@
 #include <functional>
 #include <set>
 
+#include "core/plugin_loader.hpp"
 #include "io/deck.hpp"
 #include "io/source_text.hpp"
 
@@ -22,11 +23,13 @@ Schema model_schema();
 Schema analysis_schema(const Registries* registries);
 Schema references_schema();
 Schema recorders_schema();
+Schema plugin_schema();
 
 Schema root_schema(const Registries* registries) {
   Schema s("trestle", "The root element of a deck.");
   s.add(ParamSpec::integer("version", "Deck format version; this build reads 1.").at_least(1));
   s.add(ParamSpec::text("title", "A title printed with the results.").optional());
+  s.children.push_back({"plugin", std::make_shared<Schema>(plugin_schema()), 0, -1});
   s.children.push_back({"model", std::make_shared<Schema>(model_schema()), 1, 1});
   s.children.push_back({"analysis", std::make_shared<Schema>(analysis_schema(registries)), 0, 1});
   s.children.push_back({"references", std::make_shared<Schema>(references_schema()), 0, 1});
@@ -38,6 +41,14 @@ Schema model_schema() {
   Schema s("model", "The structure: nodes, materials, sections, elements, supports, loads, generators.");
   s.add(ParamSpec::integer("dimension", "3: six DOFs a node; 2: the x-z plane with ux, uz, ry.").defaults_to("3").at_least(2).at_most(3));
   s.registry_children = true;
+  return s;
+}
+
+Schema plugin_schema() {
+  Schema s("plugin", "Loads a plugin: a shared library built against this Trestle that adds elements, model items or analysis "
+                     "items (docs/extending.md). Plugins are loaded before the rest of the deck is read, in the deck itself "
+                     "(not in an included fragment); the trestle program's --plugin option does the same.");
+  s.add(ParamSpec::text("file", "Path of the shared library, relative to the deck."));
   return s;
 }
 
@@ -169,7 +180,7 @@ using ChildResolver = std::function<const Schema*(std::string_view tag)>;
 
 class XmlReader {
  public:
-  explicit XmlReader(const Registries& r) : registries_(r) {}
+  explicit XmlReader(const Registries& r) : registries_(&r) {}
 
   // Parses a document and returns its root element, checking that it is `<expected_root>`
   // with a supported version.
@@ -224,11 +235,11 @@ class XmlReader {
     }
     if (schema.registry_children) {
       children(n, src, [&](std::string_view tag) -> const Schema* {
-        if (const auto* e = registries_.elements.find(tag)) return &e->schema;
-        if (const auto* m = registries_.model_items.find(tag)) return &m->schema;
+        if (const auto* e = registries_->elements.find(tag)) return &e->schema;
+        if (const auto* m = registries_->model_items.find(tag)) return &m->schema;
         return nullptr;
-      }, [&] { return "model items " + registries_.model_items.names_text() + "; elements " +
-                      registries_.elements.names_text(); }, in.children);
+      }, [&] { return "model items " + registries_->model_items.names_text() + "; elements " +
+                      registries_->elements.names_text(); }, in.children);
     } else {
       children(n, src, [&](std::string_view tag) -> const Schema* {
         for (const auto& c : schema.children)
@@ -265,7 +276,28 @@ class XmlReader {
     }
   }
 
-  const Registries& registries() const { return registries_; }
+  const Registries& registries() const { return *registries_; }
+
+  // Loads the plugins named by <plugin> children of the deck's root before anything else is
+  // validated, so that the deck can use their classes. They extend a copy of the registries:
+  // one deck's plugins do not leak into the next deck read with the same registries.
+  void load_plugins(pugi::xml_node root) {
+    static const Schema schema = plugin_schema();
+    const SourceText& src = source_of(root);
+    for (pugi::xml_node c : root.children("plugin")) {
+      const ItemInput in = item(c, src, schema);
+      if (!extended_) {
+        extended_ = std::make_unique<Registries>(*registries_);
+        registries_ = extended_.get();
+      }
+      const fs::path file = fs::path(src.path()).parent_path() / in.params.text("file");
+      try {
+        load_plugin(file.string(), *extended_);
+      } catch (const InputError& e) {
+        throw InputError(in.params.where("file"), e.message());
+      }
+    }
+  }
 
  private:
   void include(pugi::xml_node c, const SourceText& src, const ChildResolver& resolve,
@@ -317,7 +349,8 @@ class XmlReader {
     }
   }
 
-  const Registries& registries_;
+  const Registries* registries_;
+  std::unique_ptr<Registries> extended_;  // the given registries and the deck's plugins
   std::vector<std::unique_ptr<pugi::xml_document>> documents_;
   std::vector<std::unique_ptr<SourceText>> sources_;
   std::map<const void*, const SourceText*> source_of_;
@@ -464,12 +497,17 @@ void read_recorders(const ItemInput& recorders, Deck& deck) {
   }
 }
 
-Deck read(std::unique_ptr<SourceText> source, const Registries& registries) {
-  XmlReader reader(registries);
+Deck read(std::unique_ptr<SourceText> source, const Registries& given) {
+  XmlReader reader(given);
   const std::string path = source->path();
   pugi::xml_node root = reader.open(std::move(source), "trestle");
+  reader.load_plugins(root);
+  const Registries& registries = reader.registries();
   const Schema root_s = root_schema(&registries);
   const ItemInput top = reader.item(root, reader.source_of(root), root_s);
+  for (const ItemInput* p : top.children_named("plugin"))
+    if (p->where.file != top.where.file)
+      throw InputError(p->where, "<plugin> must be written in the deck itself: plugins are loaded before fragments are included");
 
   Deck deck;
   deck.path = path;

@@ -1,5 +1,7 @@
 #include "io/schema_doc.hpp"
 
+#include <algorithm>
+#include <filesystem>
 #include <set>
 #include <sstream>
 
@@ -18,9 +20,11 @@ std::string escape(std::string s) {
   return out;
 }
 
-void write_schema(std::ostringstream& o, const Schema& s, std::set<std::string>& written) {
+// `plugin`: the file of the plugin that registered the class, or empty for a built-in one.
+void write_schema(std::ostringstream& o, const Schema& s, std::set<std::string>& written, const std::string& plugin = {}) {
   written.insert(s.name);
   o << "### `<" << s.name << ">`\n\n" << s.doc << "\n\n";
+  if (!plugin.empty()) o << "From the plugin `" << std::filesystem::path(plugin).filename().string() << "`.\n\n";
   if (!s.params.empty()) {
     o << "| attribute | type | required / default | range | unit | description |\n";
     o << "|---|---|---|---|---|---|\n";
@@ -62,9 +66,17 @@ std::string deck_reference_markdown(const Registries& r) {
   for (const Schema& s : deck_structure_schemas(r))
     if (!written.count(s.name)) write_schema(o, s, written);
   o << "## Model items\n\n";
-  r.model_items.for_each([&](const std::string&, const ModelItemType& t) { write_schema(o, t.schema, written); });
+  // Plugins record their file as the origin of what they register.
+  const auto plugin_of = [&](const std::string& origin) {
+    return std::find(r.plugins.begin(), r.plugins.end(), origin) != r.plugins.end() ? origin : std::string();
+  };
+  r.model_items.for_each([&](const std::string& name, const ModelItemType& t) {
+    write_schema(o, t.schema, written, plugin_of(r.model_items.origin(name)));
+  });
   o << "## Elements\n\n";
-  r.elements.for_each([&](const std::string&, const ElementType& t) { write_schema(o, t.schema, written); });
+  r.elements.for_each([&](const std::string& name, const ElementType& t) {
+    write_schema(o, t.schema, written, plugin_of(r.elements.origin(name)));
+  });
   std::string text = o.str();
   while (text.size() > 1 && text[text.size() - 1] == '\n' && text[text.size() - 2] == '\n') text.pop_back();
   return text;

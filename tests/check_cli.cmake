@@ -74,7 +74,19 @@ if(at EQUAL -1)
   message(FATAL_ERROR "trestle static <missing file>: expected the file name in the message, got:\n${err}")
 endif()
 
-# 4. --help succeeds.
+# 4. A plugin that does not exist: exit code 2 (bad input), one line naming the file.
+set(no_plugin "${bad_dir}/trestle-check-cli-${tag}-no-such-plugin.so")
+run_trestle(check "${good}" --plugin "${no_plugin}")
+if(NOT rc EQUAL 2)
+  message(FATAL_ERROR "trestle check --plugin <missing file>: expected exit code 2, got '${rc}'\nstderr:\n${err}")
+endif()
+require_one_line("trestle check --plugin <missing file>" "${err}")
+string(FIND "${err}" "plugin '${no_plugin}': no such file" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "trestle check --plugin <missing file>: expected the file and 'no such file', got:\n${err}")
+endif()
+
+# 5. --help succeeds.
 run_trestle(--help)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "trestle --help: expected exit code 0, got '${rc}'\nstderr:\n${err}")

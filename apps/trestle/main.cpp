@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "core/dof_map.hpp"
+#include "core/plugin_loader.hpp"
 #include "core/registries.hpp"
 #include "elements/register_elements.hpp"
 #include "io/deck.hpp"
@@ -20,11 +21,13 @@ namespace {
 
 using namespace trestle;
 
-Registries builtin_registries() {
+// The built-in classes and those of the plugins named on the command line.
+Registries program_registries(const std::vector<std::string>& plugins) {
   Registries r;
   register_core_items(r);
   register_elements(r);
   vbi::register_vbi(r);
+  for (const auto& p : plugins) load_plugin(p, r);
   return r;
 }
 
@@ -84,6 +87,10 @@ int main(int argc, char** argv) {
   cli.require_subcommand(1);
   std::string deck, out_dir, schema_out;
   int n_modes = 0;
+  std::vector<std::string> plugins;
+  const auto add_plugin_option = [&](CLI::App* sub) {
+    sub->add_option("--plugin", plugins, "Load a plugin (shared library) whose classes the deck may use; repeatable");
+  };
 
   auto* check = cli.add_subcommand("check", "Read and validate a deck, print a model summary");
   check->add_option("DECK", deck, "Input deck (XML)")->required();
@@ -108,10 +115,11 @@ int main(int argc, char** argv) {
 
   auto* schema = cli.add_subcommand("schema", "Print the deck reference generated from the parameter schemas (Markdown)");
   schema->add_option("--out", schema_out, "Write to this file instead of standard output");
+  for (CLI::App* sub : {check, stat, modal, transient, run, schema}) add_plugin_option(sub);
 
   CLI11_PARSE(cli, argc, argv);
   try {
-    const Registries reg = builtin_registries();
+    const Registries reg = program_registries(plugins);
     if (*check) return run_check(deck, reg);
     if (*stat) return run_static(deck, out_dir, reg);
     if (*modal) return run_modal(deck, n_modes, out_dir, reg);

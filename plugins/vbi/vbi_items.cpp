@@ -50,16 +50,6 @@ void add_body_params(Schema& s, bool pitch, bool roll) {
   if (roll) s.add(ParamSpec::real("roll_inertia", "kg*m^2", "Body inertia about the longitudinal axis.").positive());
 }
 
-void add_type(Model& model, const ItemInput& in, VehicleSpec spec) {
-  auto& types = problem(model).vehicle_types;
-  if (types.count(spec.id)) throw InputError(in.where, "duplicate vehicle type id '" + spec.id + "'");
-  try {
-    types.emplace(spec.id, std::make_shared<VehicleModel>(spec, 9.81));
-  } catch (const std::invalid_argument& e) {
-    throw InputError(in.where, e.what());
-  }
-}
-
 VehicleSpec body_spec(const ItemInput& in, const char* name, bool pitch, bool roll) {
   VehicleSpec v;
   v.id = in.params.text("id");
@@ -82,7 +72,7 @@ Schema quarter_car_schema() {
 void build_quarter_car(const ItemInput& in, Model& model) {
   VehicleSpec v = body_spec(in, "quarter_car", false, false);
   v.wheels.push_back(wheel_from(in.params));  // under the body's centre of mass
-  add_type(model, in, std::move(v));
+  add_vehicle_type(in, model, std::move(v));
 }
 
 std::shared_ptr<Schema> axle_schema(bool track) {
@@ -103,7 +93,7 @@ Schema half_car_schema() {
 void build_half_car(const ItemInput& in, Model& model) {
   VehicleSpec v = body_spec(in, "half_car", true, false);
   for (const ItemInput* a : in.children_named("axle")) v.wheels.push_back(wheel_from(a->params));
-  add_type(model, in, std::move(v));
+  add_vehicle_type(in, model, std::move(v));
 }
 
 std::shared_ptr<Schema> wheel_schema() {
@@ -124,7 +114,7 @@ Schema full_car_schema() {
 void build_full_car(const ItemInput& in, Model& model) {
   VehicleSpec v = body_spec(in, "full_car", true, true);
   for (const ItemInput* w : in.children_named("wheel")) v.wheels.push_back(wheel_from(w->params));
-  add_type(model, in, std::move(v));
+  add_vehicle_type(in, model, std::move(v));
 }
 
 Schema truck_schema() {
@@ -148,7 +138,7 @@ void build_truck(const ItemInput& in, Model& model) {
       v.wheels.push_back(w);
     }
   }
-  add_type(model, in, std::move(v));
+  add_vehicle_type(in, model, std::move(v));
 }
 
 std::shared_ptr<Schema> point_axle_schema(const char* what, const char* unit) {
@@ -188,7 +178,7 @@ void build_point_vehicle(const ItemInput& in, Model& model, ContactKind kind) {
     else w.mass = a->params.real("mass");
     v.wheels.push_back(w);
   }
-  add_type(model, in, std::move(v));
+  add_vehicle_type(in, model, std::move(v));
 }
 
 Schema road_schema() {
@@ -351,6 +341,16 @@ void build_vbi(const ItemInput& in, Model& model) {
 }
 
 }  // namespace
+
+void add_vehicle_type(const ItemInput& in, Model& model, VehicleSpec spec) {
+  auto& types = problem(model).vehicle_types;
+  if (types.count(spec.id)) throw InputError(in.where, "duplicate vehicle type id '" + spec.id + "'");
+  try {
+    types.emplace(spec.id, std::make_shared<VehicleModel>(spec, CouplingSettings::gravity));
+  } catch (const std::invalid_argument& e) {
+    throw InputError(in.where, e.what());
+  }
+}
 
 void register_vbi(Registries& r, const std::string& origin) {
   r.model_items.add("quarter_car", {quarter_car_schema(), build_quarter_car}, origin);

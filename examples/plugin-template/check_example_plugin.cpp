@@ -1,0 +1,82 @@
+// Runs the installed trestle program with the example plugin and checks its numbers against
+// hand calculations (the decks' comments derive them):
+//   stayed-beam.xml, trestle static: midspan uz = -P / (48 E I / L^3 + E A / L_stay)
+//   taut-string.xml, trestle static --plugin: middle uz = -P L / (4 T)
+//   stayed-beam.xml, trestle run: the van's wheel forces at t = 0 are its axle loads
+// Usage: check_example_plugin TRESTLE PLUGIN STAYED_BEAM_DECK TAUT_STRING_DECK OUT_DIR
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+int failures = 0;
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream s(line);
+  for (std::string cell; std::getline(s, cell, ',');) out.push_back(cell);
+  return out;
+}
+
+// The rows of a CSV file, header first.
+std::vector<std::vector<std::string>> read_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) {
+    std::cerr << "cannot read " << path << "\n";
+    std::exit(1);
+  }
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(in, line);) rows.push_back(split(line));
+  return rows;
+}
+
+// The value in column `column` of the row whose first cell is `key` (or the first data row).
+double cell(const std::string& path, const std::string& key, const std::string& column) {
+  const auto rows = read_csv(path);
+  std::size_t c = 0;
+  while (c < rows[0].size() && rows[0][c] != column) ++c;
+  for (std::size_t r = 1; r < rows.size(); ++r)
+    if ((key.empty() || rows[r][0] == key) && c < rows[r].size()) return std::stod(rows[r][c]);
+  std::cerr << path << ": no column '" << column << "' in row '" << key << "'\n";
+  std::exit(1);
+}
+
+void run(const std::string& command) {
+  std::cout << "$ " << command << "\n" << std::flush;
+  if (std::system(command.c_str()) != 0) {
+    std::cerr << "command failed: " << command << "\n";
+    std::exit(1);
+  }
+}
+
+void expect(const std::string& what, double got, double expected) {
+  const bool ok = std::abs(got - expected) <= 1e-9 * std::abs(expected);
+  std::cout << (ok ? "ok   " : "FAIL ") << what << ": " << got << " (hand: " << expected << ")\n";
+  failures += !ok;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 6) {
+    std::cerr << "usage: check_example_plugin TRESTLE PLUGIN STAYED_BEAM_DECK TAUT_STRING_DECK OUT_DIR\n";
+    return 1;
+  }
+  const std::string trestle = argv[1], plugin = argv[2], stayed = argv[3], string_deck = argv[4], out = argv[5];
+
+  run(trestle + " static " + stayed + " --out " + out + "/static");  // the deck loads the plugin itself
+  expect("stayed beam, midspan uz (m)", cell(out + "/static/displacements.csv", "10", "uz_m"), -10000.0 / (6.4e5 + 4.0e6));
+
+  run(trestle + " static " + string_deck + " --plugin " + plugin + " --out " + out + "/string");
+  expect("taut string, middle uz (m)", cell(out + "/string/displacements.csv", "middle", "uz_m"), -100.0 * 4 / (4 * 1000));
+
+  run(trestle + " run " + stayed + " --out " + out + "/run");
+  expect("van, front wheel force at t = 0 (N)", cell(out + "/run/contact_forces.csv", "", "v_wheel1_P_N"), 12000);
+  expect("van, rear wheel force at t = 0 (N)", cell(out + "/run/contact_forces.csv", "", "v_wheel2_P_N"), 18000);
+  return failures == 0 ? 0 : 1;
+}

@@ -3,4 +3,4 @@ target_link_libraries(bench_kernel PRIVATE trestle::elements trestle::solvers tr
 add_executable(bench_transient bench_transient.cpp)
 target_link_libraries(bench_transient PRIVATE trestle::elements trestle::solvers trestle_warnings)
 add_executable(bench_vbi bench_vbi.cpp)
-target_link_libraries(bench_vbi PRIVATE trestle::elements trestle::io trestle::vbi trestle_warnings)
+target_link_libraries(bench_vbi PRIVATE trestle::elements trestle::io trestle::vtk trestle::vbi trestle_warnings)

@@ -7,15 +7,19 @@
 //   build/bench/bench_vbi     (run from the source root)
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 #include "core/dof_map.hpp"
 #include "elements/register_elements.hpp"
 #include "io/deck.hpp"
 #include "io/transient_setup.hpp"
+#include "io/vtk/structure_series.hpp"
 #include "plugins/vbi/coupled_solver.hpp"
 #include "plugins/vbi/register_vbi.hpp"
+#include "plugins/vbi/vehicle_series.hpp"
 
 using namespace trestle;
 
@@ -57,14 +61,29 @@ struct Peak final : StepObserver {
   void observe(const ResponseView& r) override { min = std::min(min, r.displacement(eq)); }
 };
 
-Timing run_vbi(const std::string& name, const std::string& text, const Registries& reg, const std::string& node) {
+// vtk_every > 0 also writes the ParaView files (structure, deck surface, vehicles) every so
+// many steps into a temporary folder; the wall time then includes writing them.
+Timing run_vbi(const std::string& name, const std::string& text, const Registries& reg, const std::string& node,
+               int vtk_every = 0) {
   const Deck d = read_deck_text(name, text, reg);
   const DofMap map(*d.model);
   const TransientSettings s = transient_settings(d, map, resolve_rayleigh(d, map));
   Peak peak(map.equation(d.model->node_index(node), Dof::uz));
-  StepObserver* obs[] = {&peak};
+  std::vector<StepObserver*> obs{&peak};
+  std::vector<vbi::VbiObserver*> vbi_obs;
+  const auto dir = std::filesystem::temp_directory_path() / "trestle_bench_vtk";
+  std::filesystem::remove_all(dir);
+  std::unique_ptr<StructureSeries> structure;
+  std::unique_ptr<vbi::VehicleSeries> vehicles;
+  if (vtk_every > 0) {
+    structure = std::make_unique<StructureSeries>(*d.model, map, dir.string(), FrameSchedule{vtk_every});
+    vehicles = std::make_unique<vbi::VehicleSeries>(dir.string(), FrameSchedule{vtk_every});
+    obs.push_back(structure.get());
+    vbi_obs.push_back(vehicles.get());
+  }
   vbi::CoupledRun run(*d.model, map, *d.model->find_extension<vbi::VbiProblem>(), s);
-  const auto st = run.run(obs, {});
+  const auto st = run.run(obs, vbi_obs);
+  std::filesystem::remove_all(dir);
   return {st.wall_seconds, static_cast<double>(st.total_iterations) / static_cast<double>(st.steps), st.bridge_solves, peak.min};
 }
 
@@ -139,5 +158,13 @@ int main() {
   print("monolithic", mono, 2500);
   print("bridge alone, axle loads as forces", alone, 2500);
   std::printf("  monolithic / bridge alone: %.2f\n", mono.wall / alone.wall);
+
+  // ParaView output on the same run: its cost against the run without it.
+  std::printf("\nParaView output on the highway case (monolithic; structure, deck surface and vehicles):\n");
+  for (const int every : {10, 1}) {
+    const Timing t = best_of_3([&] { return run_vbi("highway.xml", monolithic, reg, mid, every); });
+    std::printf("  every %2d steps (%4d frames)            %8.3f s  +%.0f %% over the run without output\n", every,
+                2500 / every + 1, t.wall, 100 * (t.wall - mono.wall) / mono.wall);
+  }
   return 0;
 }

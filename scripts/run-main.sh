@@ -10,3 +10,4 @@ build/apps/trestle modal examples/seed-lab/lab-plate.xml --out out/seed-lab/moda
 build/apps/trestle run examples/seed-lab/lab-crossing.xml --out out/seed-lab/crossing
 echo
 echo "Results: out/seed-lab/static, out/seed-lab/modal, out/seed-lab/crossing (summary.md, CSV histories)"
+echo "ParaView: out/seed-lab/crossing/paraview/*.pvd and out/seed-lab/modal/paraview/ (see examples/paraview/README.md)"

@@ -141,7 +141,10 @@ TEST_CASE("a transient run's structure and deck surface files read back with the
     const auto row = static_cast<std::size_t>(std::lround(t / s.dt));
     REQUIRE(mid_rows[row][0] == Approx(t));
     CHECK(u->GetComponent(static_cast<vtkIdType>(mid), 2) == mid_rows[row][1]);
-    for (int c = 0; c < 6; ++c) CHECK(end1->GetComponent(member_cell, c) == force_rows[row][1 + static_cast<std::size_t>(c)]);
+    for (int c = 0; c < 6; ++c) {
+      const double expected = force_rows[row][1 + static_cast<std::size_t>(c)];
+      CHECK_THAT(end1->GetComponent(member_cell, c), WithinAbs(expected, 1e-12 * (1 + std::abs(expected))));
+    }
   }
   CHECK(mid_rows[static_cast<std::size_t>(std::lround(0.3 / s.dt))][1] < -1e-4);  // the plate did deflect
 

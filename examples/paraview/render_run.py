@@ -3,7 +3,8 @@
     pvbatch examples/paraview/render_run.py OUT/paraview [--time T] [--warp W]
             [--screenshot FILE.png] [--frames DIR] [--size 1280 720]
 
-OUT/paraview is what `trestle run DECK --out OUT` (or `trestle transient`) wrote. The deck
+OUT/paraview is what `trestle run DECK --out OUT` (or `trestle transient`, or `trestle modal`,
+whose animation plays mode k at times k to k + 1) wrote. The deck
 surfaces (deck_*.pvd, else structure.pvd) are warped by their displacement times W and
 coloured by vertical displacement; the vehicles (vehicles.pvd) are drawn as written, on the
 displaced deck and lifted with it by (W - 1) times the deck deflection under them, so that
@@ -36,10 +37,11 @@ def parse():
 def main():
     args = parse()
     decks = sorted(glob.glob(os.path.join(args.folder, "deck_*.pvd")))
+    for fallback in ("structure.pvd", "modes_animation.pvd"):  # a frame, or a modal run
+        if not decks and os.path.exists(os.path.join(args.folder, fallback)):
+            decks = [os.path.join(args.folder, fallback)]
     if not decks:
-        decks = [os.path.join(args.folder, "structure.pvd")]
-    if not os.path.exists(decks[0]):
-        sys.exit(f"render_run.py: no deck_*.pvd or structure.pvd in {args.folder}")
+        sys.exit(f"render_run.py: no deck_*.pvd, structure.pvd or modes_animation.pvd in {args.folder}")
     view = GetActiveViewOrCreate("RenderView")
     view.ViewSize = args.size
     view.Background = [1, 1, 1]

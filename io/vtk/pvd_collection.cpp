@@ -7,7 +7,9 @@
 #include <vtkXMLUnstructuredGridWriter.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <pugixml.hpp>
 #include <stdexcept>
 
@@ -18,11 +20,17 @@ template <class Writer>
 void write_with(vtkDataObject* data, const std::string& path) {
   auto w = vtkSmartPointer<Writer>::New();
   w->SetInputData(data);
-  w->SetFileName(path.c_str());
   w->SetDataModeToAppended();
   w->EncodeAppendedDataOff();  // raw binary: smaller and faster than base64
-  w->SetCompressorTypeToZLib();
+  w->SetCompressorTypeToLZ4();  // ParaView reads it; several times faster to write than zlib
+  // Into memory first: writing the file directly costs a seek and a write per array, which
+  // took most of the time; one write of the whole file does not.
+  w->WriteToOutputStringOn();
   if (w->Write() != 1) throw std::runtime_error("cannot write the VTK file '" + path + "'");
+  const std::string bytes = w->GetOutputString();
+  std::ofstream out(path, std::ios::binary);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (!out.flush()) throw std::runtime_error("cannot write the VTK file '" + path + "'");
 }
 }  // namespace
 
@@ -34,6 +42,11 @@ void write_vtk_xml(vtkDataObject* data, const std::string& path) {
 
 PvdSeries::PvdSeries(std::string dir, std::string name, std::string extension)
     : dir_(std::move(dir)), name_(std::move(name)), extension_(std::move(extension)) {
+  // The files are small: VTK's threads (its range computations) would cost more than they
+  // save, and they would compete with the solver for the cores.
+  // (vtkSMPTools.h does not compile as C++20 in VTK 9.1: its backend is chosen by the
+  // variable it reads when first used, unless the user has set it.)
+  setenv("VTK_SMP_BACKEND_IN_USE", "Sequential", 0);
   std::filesystem::create_directories(std::filesystem::path(dir_) / name_);
 }
 

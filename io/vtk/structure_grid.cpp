@@ -79,6 +79,11 @@ StructureGrid::StructureGrid(const Model& model, const DofMap& map) : model_(mod
     if (added) type_names->InsertNextValue(type);
     types->InsertNextValue(it->second);
   }
+  for (std::size_t node = 0; node < model.n_nodes(); ++node) {
+    std::array<int, 6> eq;
+    for (int c = 0; c < 6; ++c) eq[c] = model.has_dof(static_cast<Dof>(c)) ? map.equation(node, static_cast<Dof>(c)) : -1;
+    node_eqs_.push_back(eq);
+  }
   grid_->GetCellData()->AddArray(ids);
   grid_->GetCellData()->AddArray(types);
   grid_->GetFieldData()->AddArray(type_names);
@@ -107,14 +112,13 @@ void StructureGrid::set_node_vectors(const std::string& name, const std::functio
   const auto n = static_cast<vtkIdType>(model_.n_nodes());
   vtkDoubleArray* t = vector_array(grid_->GetPointData(), name, n);
   vtkDoubleArray* r = rotations ? vector_array(grid_->GetPointData(), name + "_rotation", n) : nullptr;
-  for (std::size_t node = 0; node < model_.n_nodes(); ++node)
+  for (std::size_t node = 0; node < model_.n_nodes(); ++node) {
+    const auto& eq = node_eqs_[node];
     for (int c = 0; c < 3; ++c) {
-      const int eq_t = model_.has_dof(static_cast<Dof>(c)) ? map_.equation(node, static_cast<Dof>(c)) : -1;
-      t->SetComponent(static_cast<vtkIdType>(node), c, eq_t >= 0 ? value(eq_t) : 0.0);
-      if (!r) continue;
-      const int eq_r = model_.has_dof(static_cast<Dof>(c + 3)) ? map_.equation(node, static_cast<Dof>(c + 3)) : -1;
-      r->SetComponent(static_cast<vtkIdType>(node), c, eq_r >= 0 ? value(eq_r) : 0.0);
+      t->SetComponent(static_cast<vtkIdType>(node), c, eq[c] >= 0 ? value(eq[c]) : 0.0);
+      if (r) r->SetComponent(static_cast<vtkIdType>(node), c, eq[c + 3] >= 0 ? value(eq[c + 3]) : 0.0);
     }
+  }
   t->Modified();
   if (r) r->Modified();
 }
@@ -126,14 +130,24 @@ void StructureGrid::set_end_forces(const std::function<double(int eq)>& displace
   const char* components[6] = {"N", "Vy", "Vz", "T", "My", "Mz"};
   for (auto* a : ends)
     for (int c = 0; c < 6; ++c) a->SetComponentName(c, components[c]);
+  if (end_force_maps_.empty()) {
+    end_force_maps_.resize(model_.elements().size());
+    for (std::size_t e = 0; e < model_.elements().size(); ++e) {
+      const Element& el = *model_.elements()[e];
+      if (el.type() != "frame3d" && el.type() != "beam2d") continue;
+      const auto n = static_cast<Eigen::Index>(el.dofs().size());
+      end_force_maps_[e].resize(n, n);
+      for (Eigen::Index j = 0; j < n; ++j) end_force_maps_[e].col(j) = el.local_end_forces(Eigen::VectorXd::Unit(n, j));
+    }
+  }
   for (std::size_t e = 0; e < model_.elements().size(); ++e) {
     const Element& el = *model_.elements()[e];
-    const bool frame = el.type() == "frame3d", beam = el.type() == "beam2d";
-    if (!frame && !beam) continue;
+    if (end_force_maps_[e].size() == 0) continue;
+    const bool frame = el.type() == "frame3d";
     const auto& eqs = element_eqs_[e];
     Eigen::VectorXd u(static_cast<Eigen::Index>(eqs.size()));
     for (std::size_t i = 0; i < eqs.size(); ++i) u[static_cast<Eigen::Index>(i)] = eqs[i] >= 0 ? displacement(eqs[i]) : 0.0;
-    const Eigen::VectorXd f = el.local_end_forces(u);
+    const Eigen::VectorXd f = end_force_maps_[e] * u;
     const int per_end = frame ? 6 : 3;
     for (int end = 0; end < 2; ++end)
       for (int k = 0; k < per_end; ++k)

@@ -8,6 +8,7 @@
 #include <vtkUnstructuredGrid.h>
 
 #include <Eigen/Core>
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
@@ -41,6 +42,9 @@ class StructureGrid {
   std::vector<std::pair<std::string, vtkSmartPointer<vtkUnstructuredGrid>>> surfaces_;
   std::vector<std::vector<std::size_t>> surface_nodes_;  // model node of each surface point
   std::vector<std::vector<int>> element_eqs_;            // equation of each element DOF, -1 fixed
+  std::vector<std::array<int, 6>> node_eqs_;             // equation of each node's ux..rz, -1 none
+  // The beams' end forces are linear in their DOFs: the matrix of local_end_forces, made once.
+  std::vector<Eigen::MatrixXd> end_force_maps_;
 };
 
 }  // namespace trestle

@@ -8,7 +8,8 @@ function(trestle_test name)
   add_executable(${name} ${name}.cpp $<TARGET_OBJECTS:trestle_test_main>)
   target_link_libraries(${name} PRIVATE Catch2::Catch2 trestle::elements trestle::solvers trestle::io trestle_warnings)
   target_compile_definitions(${name} PRIVATE TRESTLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TEST_PREFIX "${name}: ")
+  # --warn NoTests: a test name that matches nothing (a ";" in it splits it in two) fails.
+  catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests)
 endfunction()
 
 trestle_test(test_beam_elements)
@@ -54,3 +55,7 @@ add_test(NAME "paraview script renders a run"
          COMMAND ${CMAKE_COMMAND} -DTRESTLE=$<TARGET_FILE:trestle> -DSOURCE=${PROJECT_SOURCE_DIR}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_paraview_script.cmake)
 set_tests_properties("paraview script renders a run" PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:")
+# The seed paper's conclusions on Trestle's results, through the study runner of the program.
+trestle_test(test_seed_lab)
+target_sources(test_seed_lab PRIVATE ${PROJECT_SOURCE_DIR}/apps/trestle/study_runner.cpp)
+target_link_libraries(test_seed_lab PRIVATE trestle::vbi)

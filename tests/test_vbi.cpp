@@ -305,7 +305,7 @@ TEST_CASE("a bump throws a wheel: forces never pull, lift-off and landing are re
   std::filesystem::remove_all(dir);
 }
 
-TEST_CASE("the same roughness seed gives identical results; another seed does not") {
+TEST_CASE("the same roughness seed gives identical results, another seed does not") {
   auto result = [&](int seed) {
     return run(vbi_deck(beam("<road id=\"r\" type=\"iso8608\" class=\"B\" seed=\"" + std::to_string(seed) + "\"/>\n" + half_car +
                              "<vehicle id=\"car\" type=\"hc\" from=\"0\" to=\"20\" speed=\"15\" start=\"-3\" road=\"r\"/>\n",

@@ -17,6 +17,7 @@
 #include "reports.hpp"
 #include "plugins/vbi/register_vbi.hpp"
 #include "run_command.hpp"
+#include "study_command.hpp"
 #include "transient_command.hpp"
 
 namespace {
@@ -134,9 +135,16 @@ int main(int argc, char** argv) {
   run->add_option("--out", out_dir, "Directory for histories (CSV), events.csv, summary.json, summary.md and paraview/");
   paraview_options(run, true, true);
 
+  auto* study = cli.add_subcommand("study", "A parameter study: every case of a study file, in parallel, in one table");
+  std::string study_file;
+  int jobs = 0;
+  study->add_option("STUDY", study_file, "Study file (XML, <study>)")->required();
+  study->add_option("--out", out_dir, "Directory for NAME.csv, NAME.md and the case decks (default: .)");
+  study->add_option("--jobs", jobs, "Cases run at once (default: one per core)")->check(CLI::Range(1, 1024));
+
   auto* schema = cli.add_subcommand("schema", "Print the deck reference generated from the parameter schemas (Markdown)");
   schema->add_option("--out", schema_out, "Write to this file instead of standard output");
-  for (CLI::App* sub : {check, stat, modal, transient, run, schema}) add_plugin_option(sub);
+  for (CLI::App* sub : {check, stat, modal, transient, run, study, schema}) add_plugin_option(sub);
 
   CLI11_PARSE(cli, argc, argv);
   try {
@@ -146,6 +154,7 @@ int main(int argc, char** argv) {
     if (*modal) return run_modal(deck, n_modes, out_dir, paraview, reg);
     if (*run) return app::run_vbi_command(deck, out_dir, paraview, reg);
     if (*transient) return app::run_transient_command(deck, out_dir, paraview, reg);
+    if (*study) return app::run_study_command(study_file, out_dir, jobs, reg);
     if (*schema) return run_schema(schema_out, reg);
   } catch (const InputError& e) {
     std::cerr << "trestle: input error: " << e.what() << "\n";

@@ -254,6 +254,9 @@ Schema vehicle_schema() {
   s.add(ParamSpec::real("start", "m", "Distance of the centre of mass along the lane at t = 0 (negative: on the approach road).").defaults_to("0"));
   s.add(ParamSpec::choice("direction", {"forward", "backward"}, "forward: from the lane's start to its end; backward: the other way.").defaults_to("forward"));
   s.add(ParamSpec::text("road", "The road profile (a <road> id); default smooth.").optional());
+  s.add(ParamSpec::real("added_mass", "kg",
+                        "Counterweight at the body's centre of mass (negative: a lighter body); changes the static wheel loads.")
+            .defaults_to("0"));
   s.children.push_back({"sensor", sensor_schema(), 0, -1});
   return s;
 }
@@ -273,6 +276,16 @@ void build_vehicle(const ItemInput& in, Model& model) {
     throw InputError(p.where("type"), "no vehicle type '" + p.text("type") + "'; defined: " + (names.empty() ? "(none)" : names));
   }
   v.model = type->second;
+  if (const double added = p.real("added_mass"); added != 0) {
+    VehicleSpec spec = v.model->spec();
+    if (spec.contact != ContactKind::tyre)
+      throw InputError(p.where("added_mass"), "added_mass needs a vehicle type with a body (not " + spec.template_name + ")");
+    if (!(spec.body_mass + added > 0))
+      throw InputError(p.where("added_mass"), "added_mass " + std::to_string(added) + " kg leaves the body of '" +
+                                                  spec.id + "' (" + std::to_string(spec.body_mass) + " kg) without mass");
+    spec.body_mass += added;  // a point mass at the centre of mass adds no pitch or roll inertia
+    v.model = std::make_shared<const VehicleModel>(std::move(spec), CouplingSettings::gravity);
+  }
   v.speed = p.real("speed");
   v.acceleration = p.real("acceleration");
   v.start = p.real("start");

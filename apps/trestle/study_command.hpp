@@ -1,0 +1,15 @@
+#pragma once
+#include <string>
+
+#include "core/registries.hpp"
+
+namespace trestle::app {
+
+// trestle study STUDY [--out DIR] [--jobs N]: runs every case of a parameter study (io/study.hpp)
+// on N threads, a vehicle crossing (trestle run) or a transient analysis each, and writes
+// DIR/NAME.csv and DIR/NAME.md, one row a case with its peak responses; a case that fails says
+// so in its row and the others go on. The case decks are kept in DIR/NAME/. Returns 0 when
+// every case ran, 5 otherwise.
+int run_study_command(const std::string& study_path, const std::string& out_dir, int jobs, const Registries& registries);
+
+}  // namespace trestle::app

@@ -9,6 +9,8 @@
 #   --out DIR       where the report goes (default docs/validation: seed-lab.md, seed-lab/*.png)
 #   --report-only   skip the analyses and rebuild the report from an earlier --runs DIR
 #
+# Relative paths are taken from the repository root.
+#
 # Environment: TRESTLE (default build/apps/trestle, or $TRESTLE_BUILD_DIR/apps/trestle) and
 # PYTHON (default /usr/bin/python3, which must have matplotlib: Debian's python3-matplotlib).
 set -euo pipefail
@@ -22,7 +24,7 @@ while [[ $# -gt 0 ]]; do
         --runs) runs="$2"; shift 2 ;;
         --out) out="$2"; shift 2 ;;
         --report-only) report_only=1; shift ;;
-        -h|--help) sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+        -h|--help) sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
         *) echo "seed-lab-report.sh: unknown argument '$1' (try --help)" >&2; exit 2 ;;
     esac
 done
@@ -44,7 +46,12 @@ if [[ $report_only -eq 0 ]]; then
 
     # Tables 4, 6-11: one study per table group; each writes $runs/studies/<name>.csv.
     for study in speed mass lane support; do
-        "$trestle" study "$lab/studies/$study.xml" --out "$runs/studies"
+        # A study whose cases fail still writes its table (status "failed: ..."), which the
+        # report shows; so a non-zero exit only stops us if the table is missing.
+        rm -f "$runs/studies/$study.csv"
+        if ! "$trestle" study "$lab/studies/$study.xml" --out "$runs/studies"; then
+            echo "seed-lab-report.sh: warning: 'trestle study' of $study.xml exited with an error" >&2
+        fi
         if [[ ! -f "$runs/studies/$study.csv" ]]; then
             echo "seed-lab-report.sh: 'trestle study' did not write $runs/studies/$study.csv" >&2
             exit 1

@@ -815,6 +815,8 @@ class Report:
         return text + " The paper's qualitative conclusions are checked in the last section."
 
     def incomplete(self, conds):
+        if all(c[2] is None for c in conds):
+            return "not run"
         bad = [c[0] for c in conds if not (c[2] and c[2].ok)]
         return "incomplete (failed or not run: " + ", ".join(bad) + ")"
 

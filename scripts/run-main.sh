@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job: sets up, then runs the seed paper's lab model: the static and modal analysis of
-# the lab plate beside the paper's Table 3, then the lab vehicle's crossing at 1.0 m/s
-# (vehicle-bridge interaction). Results go to out/seed-lab/.
+# the lab plate beside the paper's Table 3, the lab vehicle's crossing at 1.0 m/s
+# (vehicle-bridge interaction), then the paper's parameter studies and the validation report
+# docs/validation/seed-lab.md. Results go to out/seed-lab/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
@@ -9,5 +10,8 @@ build/apps/trestle static examples/seed-lab/lab-plate.xml --out out/seed-lab/sta
 build/apps/trestle modal examples/seed-lab/lab-plate.xml --out out/seed-lab/modal
 build/apps/trestle run examples/seed-lab/lab-crossing.xml --out out/seed-lab/crossing
 echo
+scripts/seed-lab-report.sh
+echo
 echo "Results: out/seed-lab/static, out/seed-lab/modal, out/seed-lab/crossing (summary.md, CSV histories)"
 echo "ParaView: out/seed-lab/crossing/paraview/*.pvd and out/seed-lab/modal/paraview/ (see examples/paraview/README.md)"
+echo "Validation report against the seed paper: docs/validation/seed-lab.md (studies and runs in out/seed-lab/report)"

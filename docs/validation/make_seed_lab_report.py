@@ -25,6 +25,7 @@ import re
 import sys
 
 import matplotlib
+import numpy as np
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -744,6 +745,35 @@ class Report:
             text += " As a consistency check, " + "; ".join(sentences) + "."
         self.values["commentary_histories"] = text
 
+    def acceleration_bandwidth(self):
+        """Peaks of the 1.0 m/s accelerations after an ideal low-pass filter: how much of each
+        peak is high-frequency content (the paper does not say how it filtered its signals)."""
+        h = self.histories["1.0"]
+        rows = []
+        for key, q, label in (("acc", "midspan_acceleration", "midspan acceleration"),
+                              ("veh", "vehicle_acceleration", "vehicle acceleration")):
+            if h[key] is None:
+                continue
+            t, v = h[key]
+            a = np.asarray(v)
+            dt = t[1] - t[0]
+            spectrum = np.fft.rfft(a)
+            freq = np.fft.rfftfreq(len(a), dt)
+            above = float((np.abs(spectrum[freq > 20]) ** 2).sum() / (np.abs(spectrum) ** 2).sum())
+            cells = [label, f"{np.abs(a).max():.3f}"]
+            for cutoff in (50, 20, 10):
+                filtered = np.fft.irfft(np.where(freq <= cutoff, spectrum, 0), len(a))
+                cells.append(f"{np.abs(filtered).max():.3f}")
+            cells += [f"{100 * above:.0f} %", f"{self.paper.value(4, q, 'experimental', speed='1.0'):.3f}"]
+            rows.append(cells)
+        if not rows:
+            self.values["acceleration_bandwidth"] = "*The 1.0 m/s history was not found.*"
+            return
+        self.values["acceleration_bandwidth"] = md_table(
+            ["1.0 m/s, middle lane (m/s²)", "Trestle, unfiltered", "low-passed at 50 Hz", "at 20 Hz", "at 10 Hz",
+             "signal energy above 20 Hz", "paper, experimental"],
+            rows, align=["---"] + ["---:"] * 6)
+
     # ---- helpers
 
     def save(self, fig, name, alt, layout=True):
@@ -888,6 +918,7 @@ class Report:
         self.lane()
         self.support()
         self.histories_figures()
+        self.acceleration_bandwidth()
         self.inputs_and_notes()
         self.conclusions()
 

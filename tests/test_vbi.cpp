@@ -233,7 +233,7 @@ TEST_CASE("iterative and monolithic coupling agree on the lab crossing with a ro
     std::ifstream in(test::source_path("examples/seed-lab/lab-crossing.xml"));
     std::string text((std::istreambuf_iterator<char>(in)), {});
     // A rough road, a shorter run, and the coupling under test.
-    replace(text, "<vehicle id=\"car\"", "<road id=\"r\" type=\"iso8608\" class=\"C\" seed=\"7\"/>\n<vehicle road=\"r\" id=\"car\"");
+    replace(text, "<road id=\"floor\" type=\"smooth\"/>", "<road id=\"floor\" type=\"iso8608\" class=\"C\" seed=\"7\"/>");
     replace(text, "duration=\"4.5\"", "duration=\"2.0\"");
     replace(text, "coupling=\"iterative\" tolerance=\"1e-8\"", "coupling=\"" + coupling + "\" tolerance=\"1e-12\"");
     return read_deck_text(test::source_path("examples/seed-lab/lab-crossing.xml"), text, registries());

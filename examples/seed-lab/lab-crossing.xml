@@ -5,8 +5,10 @@
   <model dimension="3">
     <include file="lab-plate-model.xml"/>
     <include file="../vehicles/seed-lab-vehicle.xml"/>
+    <!-- The lab floor and the plate are smooth; studies/roughness.xml makes this road rough. -->
+    <road id="floor" type="smooth"/>
     <!-- The centre of mass starts 0.5 m before the plate, so all four wheels are on the approach. -->
-    <vehicle id="car" type="seed-lab-vehicle" grillage="plate" offset="0" speed="1.0" start="-0.5">
+    <vehicle id="car" type="seed-lab-vehicle" grillage="plate" offset="0" speed="1.0" start="-0.5" road="floor">
       <sensor name="body" x="0" y="0"/>
       <sensor name="front_left" x="0.3" y="0.2"/>
       <sensor name="rear_right" x="-0.3" y="-0.2"/>

@@ -95,4 +95,19 @@ if(NOT out MATCHES "check")
   message(FATAL_ERROR "trestle --help: expected the subcommands in the help text, got:\n${out}")
 endif()
 
+# 6. A study with one failing case (dt = 0): exit code 5, and the table says which case failed.
+set(study "${bad_dir}/trestle_cli_study_${tag}.xml")
+file(WRITE "${study}" "<study version=\"1\" name=\"cli_${tag}\" deck=\"${SOURCE}/examples/seed-lab/lab-crossing.xml\">
+  <parameter name=\"dt\" element=\"//transient\" attribute=\"dt\" values=\"0 0.002\"/>
+  <result name=\"d\" history=\"midspan\"/>\n</study>\n")
+run_trestle(study "${study}" --out "${bad_dir}/trestle_cli_study_${tag}" --jobs 2)
+file(READ "${bad_dir}/trestle_cli_study_${tag}/cli_${tag}.csv" table)
+file(REMOVE_RECURSE "${study}" "${bad_dir}/trestle_cli_study_${tag}")
+if(NOT rc EQUAL 5)
+  message(FATAL_ERROR "trestle study with a failing case: expected exit code 5, got '${rc}'\nstdout:\n${out}\nstderr:\n${err}")
+endif()
+if(NOT table MATCHES "\n1,0,\"failed: [^\"]*case_001.xml:" OR NOT table MATCHES "\n2,0.002,ok,")
+  message(FATAL_ERROR "trestle study: expected case 1 failed (naming its deck) and case 2 ok, got:\n${table}")
+endif()
+
 message(STATUS "trestle command line: all checks passed")

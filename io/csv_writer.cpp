@@ -1,20 +1,13 @@
 #include "io/csv_writer.hpp"
 
-#include <cerrno>
-#include <cstring>
-#include <filesystem>
 #include <iomanip>
 #include <limits>
 #include <stdexcept>
 
 namespace trestle {
 
-CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& header) : path_(path) {
-  const auto dir = std::filesystem::path(path).parent_path();
-  std::error_code ec;
-  if (!dir.empty()) std::filesystem::create_directories(dir, ec);
-  out_.open(path);
-  if (!out_) throw std::runtime_error("cannot write '" + path + "': " + std::strerror(errno));
+CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& header)
+    : file_(path), out_(file_.stream()) {
   out_ << std::setprecision(std::numeric_limits<double>::max_digits10);
   for (const auto& h : header) cell(h);
   end_row();
@@ -44,7 +37,12 @@ CsvWriter& CsvWriter::cell(double value) {
 void CsvWriter::end_row() {
   out_ << '\n';
   row_started_ = false;
-  if (!out_) throw std::runtime_error("error writing '" + path_ + "'");
+  if (!out_) throw std::runtime_error("error writing '" + path() + "'");
+}
+
+std::string CsvWriter::close() {
+  file_.commit();
+  return path();
 }
 
 }  // namespace trestle

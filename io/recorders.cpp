@@ -33,7 +33,7 @@ std::string HistoryRecorder::write_csv(const std::string& dir) const {
     for (double v : row) w.cell(v);
     w.end_row();
   }
-  return w.path();
+  return w.close();
 }
 
 namespace {
@@ -169,7 +169,7 @@ std::string write_peaks_csv(const std::string& dir, const std::vector<std::uniqu
       w.cell(r->name()).cell(r->channels()[k].name).cell(r->channels()[k].unit).cell(p.max).cell(p.t_max).cell(p.min).cell(p.t_min);
       w.end_row();
     }
-  return w.path();
+  return w.close();
 }
 
 }  // namespace trestle

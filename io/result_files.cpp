@@ -35,7 +35,7 @@ std::vector<std::string> write_static_results(const std::string& dir, const Mode
         .cell(std::string(dof_force_unit(d.dof)));
     reac.end_row();
   }
-  return {disp.path(), reac.path()};
+  return {disp.close(), reac.close()};
 }
 
 std::vector<std::string> write_modal_results(const std::string& dir, const Model& model, const DofMap& map,
@@ -57,7 +57,7 @@ std::vector<std::string> write_modal_results(const std::string& dir, const Model
       node_row(shapes, model, map, n, r.shapes.col(k));
       shapes.end_row();
     }
-  return {freq.path(), shapes.path()};
+  return {freq.close(), shapes.close()};
 }
 
 }  // namespace trestle

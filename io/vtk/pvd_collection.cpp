@@ -9,9 +9,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <pugixml.hpp>
 #include <stdexcept>
+
+#include "io/atomic_file.hpp"
 
 namespace trestle {
 
@@ -28,9 +29,9 @@ void write_with(vtkDataObject* data, const std::string& path) {
   w->WriteToOutputStringOn();
   if (w->Write() != 1) throw std::runtime_error("cannot write the VTK file '" + path + "'");
   const std::string bytes = w->GetOutputString();
-  std::ofstream out(path, std::ios::binary);
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  if (!out.flush()) throw std::runtime_error("cannot write the VTK file '" + path + "'");
+  AtomicFile out(path, std::ios::binary);
+  out.stream().write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  out.commit();
 }
 }  // namespace
 
@@ -72,7 +73,8 @@ std::string PvdSeries::write_collection() const {
     d.append_attribute("file") = file.c_str();
   }
   const std::string path = dir_ + "/" + name_ + ".pvd";
-  if (!doc.save_file(path.c_str(), "  ")) throw std::runtime_error("cannot write '" + path + "'");
+  const std::string temporary = temporary_name_for(path);
+  publish_file(temporary, path, doc.save_file(temporary.c_str(), "  "));
   return path;
 }
 

@@ -2,10 +2,10 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 
 #include "core/assembly.hpp"
+#include "io/atomic_file.hpp"
 #include "io/csv_writer.hpp"
 #include "solvers/cholmod_factor.hpp"
 #include "solvers/static_solver.hpp"
@@ -155,9 +155,10 @@ std::vector<std::string> write_summary(const std::string& dir, const RunSummary&
                                        const std::vector<const HistoryRecorder*>& histories) {
   const std::string json_path = dir + "/summary.json", md_path = dir + "/summary.md";
   {
-    std::ofstream j(json_path);
+    AtomicFile file(json_path);
+    std::ostream& j = file.stream();
     j.precision(17);
-    j << "{\n  \"deck\": " << json(s.deck) << ",\n  \"coupling\": " << json(s.coupling) << ",\n  \"dt_s\": " << s.dt
+    j << "{\n  \"deck\": " << json(s.deck) << ",\n  \"status\": " << json(s.status) << ",\n  \"coupling\": " << json(s.coupling) << ",\n  \"dt_s\": " << s.dt
       << ",\n  \"steps\": " << s.stats.steps << ",\n  \"wall_s\": " << s.stats.wall_seconds
       << ",\n  \"iterations_mean\": " << static_cast<double>(s.stats.total_iterations) / std::max<long>(1, s.stats.steps)
       << ",\n  \"iterations_max\": " << s.stats.max_iterations << ",\n  \"unconverged_steps\": " << s.stats.unconverged_steps
@@ -187,11 +188,11 @@ std::vector<std::string> write_summary(const std::string& dir, const RunSummary&
       first = false;
     }
     j << "\n  ]\n}\n";
-    if (!j) throw std::runtime_error("cannot write '" + json_path + "'");
+    file.commit();
   }
-  std::ofstream m(md_path);
-  m << "# " << s.deck << "\n\n" << summary_markdown(s, run, histories);
-  if (!m) throw std::runtime_error("cannot write '" + md_path + "'");
+  AtomicFile m(md_path);
+  m.stream() << "# " << s.deck << "\n\nstatus: " << s.status << "\n\n" << summary_markdown(s, run, histories);
+  m.commit();
   return {json_path, md_path};
 }
 
@@ -203,7 +204,7 @@ std::string write_events(const std::string& dir, const CoupledRun& run) {
         .cell(std::string(e.lift_off ? "lift-off" : "landing"));
     w.end_row();
   }
-  return w.path();
+  return w.close();
 }
 
 }  // namespace trestle::vbi

@@ -37,6 +37,8 @@ std::vector<double> crawl_static_peaks(const Model& model, const DofMap& map, co
 
 struct RunSummary {
   std::string deck;
+  // "complete", or how the run stopped early ("interrupted by SIGINT at step 12, t = 0.012 s").
+  std::string status = "complete";
   CoupledStats stats;
   double dt = 0;
   std::string coupling;

@@ -1,14 +1,17 @@
 #include "solvers/transient.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <map>
 
 #include "core/assembly.hpp"
+#include "core/interrupt.hpp"
 #include "solvers/cholmod_factor.hpp"
 #include "solvers/dense_system.hpp"
 #include "solvers/excited_equations.hpp"
 #include "solvers/modal_solver.hpp"
+#include "solvers/response_guard.hpp"
 #include "solvers/sparse_system.hpp"
 #include "solvers/static_solver.hpp"
 
@@ -70,10 +73,13 @@ void notify(std::span<StepObserver* const> observers, ResponseView& r, long step
   for (StepObserver* o : observers) o->observe(r);
 }
 
-void check_finite(const DynamicState& s, long step) {
-  if (!s.u.allFinite() || !s.v.allFinite() || !s.a.allFinite())
-    throw SolverError("the response became non-finite at step " + std::to_string(step) + ", t = " +
-                      std::to_string(s.t) + " s");
+// After step `step` at time t has been committed and observed: true when the run must stop
+// there because an interrupt was requested.
+bool stop_requested(TransientStats& stats, long step, double t) {
+  stats.steps = step;
+  stats.t_end = t;
+  stats.interrupted_by = interrupt_signal();
+  return stats.interrupted_by != 0;
 }
 
 Eigen::VectorXd dense(const SparseLoad& l, Eigen::Index n) {
@@ -128,6 +134,8 @@ TransientStats run_direct(const Model& model, const DofMap& map, const Transient
   integrator.initialize(s.t0, u0, v0, f);
   StateResponse view(integrator.state());
   notify(observers, view, 0, s.t0, load);
+  const ResponseGuard guard = structure_guard(model, map, "structure");
+  TransientStats stats;
 
   for (long step = 1; step <= s.n_steps; ++step) {
     const double t = s.t0 + static_cast<double>(step) * s.dt;
@@ -138,12 +146,11 @@ TransientStats run_direct(const Model& model, const DofMap& map, const Transient
       loads.attached_masses(t, masses);
       sys.attach_masses(masses);
     }
-    check_finite(integrator.solve_step(f), step);
+    guard.check(integrator.solve_step(f), step);
     integrator.commit();
     notify(observers, view, step, t, load);
+    if (stop_requested(stats, step, t)) break;
   }
-  TransientStats stats;
-  stats.steps = s.n_steps;
   stats.factorizations = sys.factorizations();
   stats.integrated_equations = sys.active_size();
   stats.factor_mib = sys.factor_mib();
@@ -205,16 +212,21 @@ TransientStats run_modal(const Model& model, const DofMap& map, const TransientS
   if (s.static_correction) factor_stiffness(assemble(model, map, MatrixKind::stiffness), map, K_factor);
   ModalResponse view(phi, omega, integrator.state(), s.static_correction ? &K_factor : nullptr);
   notify(observers, view, 0, s.t0, load);
+  // Modal coordinates are q = Phi' M u with mass-normalised shapes: |q| ~ |u| sqrt(mass).
+  const double mass_scale = std::sqrt(std::max(1.0, M.diagonal().sum()));
+  const ResponseGuard guard("modal", divergence_bound(model) * mass_scale, [&](Eigen::Index k) {
+    return "the coordinate of mode " + std::to_string(k + 1) + " (" + std::to_string(modes.frequency_hz(k)) + " Hz)";
+  });
+  TransientStats stats;
   for (long step = 1; step <= s.n_steps; ++step) {
     const double t = s.t0 + static_cast<double>(step) * s.dt;
     loads.evaluate(t, load);
     project();
-    check_finite(integrator.solve_step(p), step);
+    guard.check(integrator.solve_step(p), step);
     integrator.commit();
     notify(observers, view, step, t, load);
+    if (stop_requested(stats, step, t)) break;
   }
-  TransientStats stats;
-  stats.steps = s.n_steps;
   stats.n_modes = static_cast<int>(m);
   for (Eigen::Index k = 0; k < m; ++k) {
     stats.modal_frequencies_hz.push_back(modes.frequency_hz(k));

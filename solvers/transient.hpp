@@ -76,7 +76,9 @@ class StepObserver {
 };
 
 struct TransientStats {
-  long steps = 0;
+  long steps = 0;  // committed steps: fewer than asked when the run was interrupted
+  double t_end = 0;        // the time of the last committed step, s
+  int interrupted_by = 0;  // the signal that stopped the run early (core/interrupt.hpp), or 0
   double wall_seconds = 0;
   int factorizations = 0;  // of the effective matrix (direct method)
   int n_modes = 0;         // modal method
@@ -90,7 +92,9 @@ struct TransientStats {
 std::vector<bool> excited_by_loads(const Model& model, const DofMap& map, const TransientSettings& settings,
                                    const SparseMatrix& K, const SparseMatrix& M, const SparseMatrix& C);
 
-// Throws SolverError naming the step and time when the response becomes non-finite.
+// Throws SolverError naming the step, the time and the DOF (or mode) when the response becomes
+// non-finite or diverges (solvers/response_guard.hpp). Stops after the step during which an
+// interrupt was requested (core/interrupt.hpp), with stats.interrupted_by set.
 TransientStats run_transient(const Model& model, const DofMap& map, const TransientSettings& settings,
                              std::span<StepObserver* const> observers);
 

@@ -24,6 +24,7 @@ trestle_test(test_transient_decks)
 trestle_test(test_vbi)
 target_link_libraries(test_vbi PRIVATE trestle::vbi)
 trestle_test(test_roughness)
+trestle_test(test_robustness)
 target_link_libraries(test_roughness PRIVATE trestle::vbi)
 
 # The committed deck reference must equal what the program generates.
@@ -54,3 +55,4 @@ add_test(NAME "paraview script renders a run"
          COMMAND ${CMAKE_COMMAND} -DTRESTLE=$<TARGET_FILE:trestle> -DSOURCE=${PROJECT_SOURCE_DIR}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_paraview_script.cmake)
 set_tests_properties("paraview script renders a run" PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:")
+# A long trestle transient run stopped by SIGINT and SIGTERM: exit status, summary, whole CSV rows.

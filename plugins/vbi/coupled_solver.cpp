@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "core/assembly.hpp"
+#include "core/interrupt.hpp"
 #include "solvers/cholmod_factor.hpp"
 #include "solvers/excited_equations.hpp"
 #include "solvers/static_solver.hpp"
@@ -36,11 +37,12 @@ struct CoupledRun::VehicleRun {
   std::vector<std::size_t> contacts;  // indices into contacts_
   Eigen::VectorXd rhs, b;             // step right-hand side; A_inv (rhs - w E W)
   DynamicState empty;
+  std::unique_ptr<ResponseGuard> guard;
 };
 
 CoupledRun::CoupledRun(const Model& model, const DofMap& map, const VbiProblem& problem, const TransientSettings& s)
     : map_(map), problem_(problem), settings_(s), coupling_(problem.coupling),
-      other_loads_(model, map, CouplingSettings::gravity) {
+      bridge_guard_(structure_guard(model, map)), other_loads_(model, map, CouplingSettings::gravity) {
   if (other_loads_.has_moving_masses())
     throw ModelError("moving masses of <moving_load> cannot be combined with vehicles; use a moving_mass vehicle type");
   SparseMatrix K = assemble(model, map, MatrixKind::stiffness), M = assemble(model, map, MatrixKind::mass);
@@ -68,6 +70,9 @@ CoupledRun::CoupledRun(const Model& model, const DofMap& map, const VbiProblem& 
       run->system = std::make_unique<DenseSystem>(vm.M(), vm.C(), vm.K());
       run->integrator = std::make_unique<GeneralizedAlpha>(*run->system, s.dt, s.integrator);
       run->A_inv = (cm * vm.M() + cc * vm.C() + ck * vm.K()).inverse();
+      run->guard = std::make_unique<ResponseGuard>(
+          "vehicle '" + vm.id() + "'", divergence_bound(model),
+          [&vm](Eigen::Index i) { return "DOF " + vm.dof_names()[static_cast<std::size_t>(i)]; });
     }
     for (std::size_t k = 0; k < vm.n_wheels(); ++k) {
       Contact c;
@@ -403,9 +408,7 @@ void CoupledRun::commit(long step, double t) {
     for (std::size_t i = 0; i < c.fixed_index.size(); ++i)
       load_now_.fixed_index.push_back(c.fixed_index[i]), load_now_.fixed_value.push_back(-c.fixed_shape[i] * c.force);
   }
-  const DynamicState& sb = bridge_int_->finish_step(work_, f);
-  if (!sb.u.allFinite())
-    throw SolverError("the bridge response became non-finite at step " + std::to_string(step) + ", t = " + std::to_string(t) + " s");
+  bridge_guard_.check(bridge_int_->finish_step(work_, f), step);
   bridge_int_->commit();
   for (std::size_t v = 0; v < vehicles_.size(); ++v) {
     VehicleRun& run = *vehicles_[v];
@@ -415,7 +418,7 @@ void CoupledRun::commit(long step, double t) {
     // a_v = A_inv (rhs + w E (P - W)) = b + w A_inv E P, with b = A_inv (rhs - w E W).
     Eigen::VectorXd EP = Eigen::VectorXd::Zero(run.b.size());
     for (std::size_t k : run.contacts) EP[contacts_[k].dof] += contacts_[k].force;
-    run.integrator->finish_step(run.b + w * run.A_inv * EP, fv);
+    run.guard->check(run.integrator->finish_step(run.b + w * run.A_inv * EP, fv), step);
     run.integrator->commit();
   }
   for (std::size_t k = 0; k < contacts_.size(); ++k) {
@@ -483,8 +486,10 @@ CoupledStats CoupledRun::run(std::span<StepObserver* const> bridge_observers, st
     commit(step, t);
     // load_now_ now holds the loads that acted, contact forces included.
     notify(step, t);
+    stats_.steps = step;
+    stats_.t_end = t;
+    if ((stats_.interrupted_by = interrupt_signal()) != 0) break;
   }
-  stats_.steps = settings_.n_steps;
   stats_.factorizations = bridge_->factorizations();
   stats_.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return stats_;

@@ -31,6 +31,7 @@
 #include "plugins/vbi/vbi_problem.hpp"
 #include "solvers/dense_system.hpp"
 #include "solvers/generalized_alpha.hpp"
+#include "solvers/response_guard.hpp"
 #include "solvers/sparse_system.hpp"
 #include "solvers/transient.hpp"
 
@@ -80,7 +81,9 @@ class VbiObserver {
 };
 
 struct CoupledStats {
-  long steps = 0;
+  long steps = 0;          // committed steps: fewer than asked when the run was interrupted
+  double t_end = 0;        // the time of the last committed step, s
+  int interrupted_by = 0;  // the signal that stopped the run early (core/interrupt.hpp), or 0
   long total_iterations = 0;
   int max_iterations = 0;
   long unconverged_steps = 0;
@@ -95,7 +98,12 @@ class CoupledRun {
   CoupledRun(const Model& model, const DofMap& map, const VbiProblem& problem, const TransientSettings& bridge);
   ~CoupledRun();
 
+  // Throws SolverError naming step, time and quantity when the coupling does not converge
+  // (on_failure="stop"), or a response becomes non-finite or diverges. Stops after the step
+  // during which an interrupt was requested, with interrupted_by set.
   CoupledStats run(std::span<StepObserver* const> bridge_observers, std::span<VbiObserver* const> observers);
+  // The statistics so far (for the results of a run stopped by an error).
+  const CoupledStats& stats() const { return stats_; }
 
   const std::vector<Contact>& contacts() const { return contacts_; }
   const VbiProblem& problem() const { return problem_; }
@@ -128,6 +136,7 @@ class CoupledRun {
   CouplingSettings coupling_;
   std::unique_ptr<SparseSystem> bridge_;
   std::unique_ptr<GeneralizedAlpha> bridge_int_;
+  ResponseGuard bridge_guard_;
   std::vector<std::unique_ptr<VehicleRun>> vehicles_;
   std::vector<Contact> contacts_;
   TransientLoads other_loads_;

@@ -1,0 +1,40 @@
+#pragma once
+// Checks a committed step for the two ways a linear time integration fails silently: values
+// that are no longer finite, and a response that grows without bound (an unstable scheme, a
+// mechanism driven by a load, a time step the model cannot take). Either is a SolverError
+// that names the step, the time and the quantity that failed, so that an overnight batch
+// never reports numbers from a run that blew up.
+
+#include <Eigen/Core>
+#include <functional>
+#include <string>
+
+#include "core/dof_map.hpp"
+#include "core/model.hpp"
+#include "solvers/generalized_alpha.hpp"
+
+namespace trestle {
+
+class ResponseGuard {
+ public:
+  // `subject` names what the state belongs to ("bridge", "vehicle 'truck'"); `describe` names
+  // entry i of its vectors ("node 'n3' DOF uz"); |u_i| above `bound` is divergence.
+  ResponseGuard(std::string subject, double bound, std::function<std::string(Eigen::Index)> describe);
+  // Throws SolverError "<subject> <quantity> at <entry> is <value> at step N, t = T s".
+  void check(const DynamicState& state, long step) const;
+  double bound() const { return bound_; }
+
+ private:
+  std::string subject_;
+  double bound_;
+  std::function<std::string(Eigen::Index)> describe_;
+};
+
+// The displacement no linear structure reaches: 1e6 times the model's size (the diagonal of
+// its nodes' bounding box, at least 1 m). A rotation is held to the same number of radians.
+double divergence_bound(const Model& model);
+
+// A guard over the free DOFs of a model, entries named by node and DOF.
+ResponseGuard structure_guard(const Model& model, const DofMap& map, std::string subject = "bridge");
+
+}  // namespace trestle

@@ -56,3 +56,6 @@ add_test(NAME "paraview script renders a run"
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_paraview_script.cmake)
 set_tests_properties("paraview script renders a run" PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:")
 # A long trestle transient run stopped by SIGINT and SIGTERM: exit status, summary, whole CSV rows.
+add_test(NAME "an interrupted run writes what it has and exits 130 or 143"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_interrupt.sh $<TARGET_FILE:trestle> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/interrupt)

@@ -4,14 +4,17 @@
 // thrown by a bump, and reproducible roughness.
 #include <catch2/catch.hpp>
 
+#include <csignal>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 
 #include "core/assembly.hpp"
+#include "core/interrupt.hpp"
 #include "io/recorders.hpp"
 #include "io/transient_setup.hpp"
 #include "plugins/vbi/register_vbi.hpp"
+#include "plugins/vbi/time_step_check.hpp"
 #include "plugins/vbi/vbi_results.hpp"
 #include "solvers/cholmod_factor.hpp"
 #include "solvers/static_solver.hpp"
@@ -457,4 +460,52 @@ TEST_CASE("the vehicle library's static axle loads are the stated ones") {
   // The one rigid body pitches a little under the tridem, sharing its 21.5 t unevenly by 0.2 %.
   CHECK_THAT(five[2] + five[3] + five[4], WithinRel(21.5 * t, 2e-3));
   for (int k = 2; k < 5; ++k) CHECK_THAT(five[static_cast<std::size_t>(k)], WithinRel(21.5 / 3 * t, 3e-3));
+}
+
+TEST_CASE("a time step too long for the wheel hop is reported once per vehicle, with a shorter one") {
+  // Wheel hop of the half car's front axle: sqrt((4e5 + 6e4) / 60) / (2 pi) = 13.94 Hz, so
+  // dt must not exceed 1 / (10 f) = 7.2 ms; 1 / (20 f) = 3.6 ms rounds down to 2 ms.
+  const Deck d = vbi_deck(beam(half_car + "<vehicle id=\"car\" type=\"hc\" from=\"0\" to=\"20\" speed=\"15\" start=\"-2\"/>\n"
+                                          "<vehicle id=\"car2\" type=\"hc\" from=\"20\" to=\"0\" speed=\"15\" start=\"-2\"/>\n",
+                               "<transient dt=\"0.002\" duration=\"0.1\"/>"));
+  const VbiProblem& p = *d.model->find_extension<VbiProblem>();
+  CHECK(time_step_advice(p, 0.002).empty());
+  const auto advice = time_step_advice(p, 0.01);
+  REQUIRE(advice.size() == 2);
+  CHECK(advice[0].vehicle == "car");
+  CHECK_THAT(advice[0].wheel_hop_hz, WithinRel(std::sqrt(4.6e5 / 60) / (2 * std::acos(-1.0)), 1e-12));
+  CHECK(advice[0].suggested_dt == 0.002);
+  CHECK_THAT(describe(advice[0], 0.01), Contains("vehicle 'car'") && Contains("dt = 0.01 s") &&
+                                            Contains("13.94 Hz") && Contains("suggested dt = 0.002 s"));
+}
+
+TEST_CASE("an interrupted coupled run stops at the end of the step, with its histories up to there") {
+  const Deck d = vbi_deck(beam(half_car + "<vehicle id=\"car\" type=\"hc\" from=\"0\" to=\"20\" speed=\"15\" start=\"-2\"/>\n",
+                               "<transient dt=\"0.002\" duration=\"0.2\"/>"));
+  const DofMap map(*d.model);
+  const TransientSettings s = transient_settings(d, map, {});
+  // An observer in the place of the signal handler: asks to stop during step 7.
+  struct Interrupter final : VbiObserver {
+    void observe(const CoupledRun& run) override {
+      if (run.report().step == 7) request_interrupt(SIGTERM);
+    }
+  } interrupter;
+  auto hist = make_run_histories(*d.model->find_extension<VbiProblem>());
+  std::vector<VbiObserver*> vo{&interrupter, hist[0].get()};
+  CoupledRun run(*d.model, map, *d.model->find_extension<VbiProblem>(), s);
+  const CoupledStats stats = run.run({}, vo);
+  clear_interrupt();
+  CHECK(stats.interrupted_by == SIGTERM);
+  CHECK(stats.steps == 7);
+  CHECK_THAT(stats.t_end, WithinRel(0.014, 1e-12));
+  CHECK(hist[0]->history().rows().size() == 8);  // the initial state and steps 1 to 7
+}
+
+TEST_CASE("a coupled run that diverges names the step, the time and the bridge DOF") {
+  // 1e300 N on the beam: a displacement far beyond 1e6 times the 10 m beam.
+  const Deck d = vbi_deck(beam("<moving_force id=\"f\"><axle force=\"1e300\"/></moving_force>\n"
+                               "<vehicle id=\"v\" type=\"f\" from=\"0\" to=\"20\" speed=\"20\" start=\"0.1\"/>\n",
+                               "<transient dt=\"0.001\" duration=\"0.1\"/>"));
+  CHECK_THROWS_WITH(run(d), Contains("bridge displacement at node '") && Contains("' DOF ") && Contains(" grew to ") &&
+                                Contains("beyond the divergence bound 1e+07") && Contains("at step 1, t = 0.001 s"));
 }

@@ -2,13 +2,14 @@
 #include <CLI/CLI.hpp>
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 
 #include "core/dof_map.hpp"
+#include "core/interrupt.hpp"
 #include "core/plugin_loader.hpp"
 #include "core/registries.hpp"
 #include "elements/register_elements.hpp"
+#include "io/atomic_file.hpp"
 #include "io/deck.hpp"
 #include "io/result_files.hpp"
 #include "io/schema_doc.hpp"
@@ -79,9 +80,9 @@ int run_schema(const std::string& out_file, const Registries& reg) {
     std::cout << text;
     return 0;
   }
-  std::ofstream out(out_file);
-  out << text;
-  if (!out) throw std::runtime_error("cannot write '" + out_file + "'");
+  AtomicFile out(out_file);
+  out.stream() << text;
+  out.commit();
   return 0;
 }
 
@@ -139,6 +140,9 @@ int main(int argc, char** argv) {
   for (CLI::App* sub : {check, stat, modal, transient, run, schema}) add_plugin_option(sub);
 
   CLI11_PARSE(cli, argc, argv);
+  // Ctrl-C or a batch system's SIGTERM stops a transient run at the end of a step, with its
+  // results so far written (exit status 130 or 143).
+  install_interrupt_handlers();
   try {
     const Registries reg = program_registries(plugins);
     if (*check) return run_check(deck, reg);

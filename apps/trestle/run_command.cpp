@@ -10,9 +10,11 @@
 #include "io/recorders.hpp"
 #include "io/transient_setup.hpp"
 #include "io/vtk/structure_series.hpp"
+#include "plugins/vbi/time_step_check.hpp"
 #include "plugins/vbi/vbi_results.hpp"
 #include "plugins/vbi/vehicle_series.hpp"
 #include "reports.hpp"
+#include "run_status.hpp"
 
 namespace trestle::app {
 
@@ -28,6 +30,8 @@ int run_vbi_command(const std::string& deck_path, const std::string& out_dir, co
   print_model_summary(std::cout, deck, map);
   const RayleighDamping rayleigh = resolve_rayleigh(deck, map);
   const TransientSettings settings = transient_settings(deck, map, rayleigh);
+  for (const vbi::TimeStepAdvice& a : vbi::time_step_advice(*problem, settings.dt))
+    std::fprintf(stderr, "trestle: warning: %s\n", vbi::describe(a, settings.dt).c_str());
 
   auto bridge_recorders = make_recorders(deck, map, rayleigh);
   auto run_histories = vbi::make_run_histories(*problem);
@@ -51,12 +55,38 @@ int run_vbi_command(const std::string& deck_path, const std::string& out_dir, co
   summary.deck = deck.title.empty() ? deck_path : deck.title;
   summary.dt = settings.dt;
   summary.coupling = problem->coupling.method == vbi::CouplingSettings::Method::monolithic ? "monolithic" : "iterative";
-  summary.stats = run.run(bridge_obs, vbi_obs);
+  std::vector<const HistoryRecorder*> histories;
+  for (auto& r : bridge_recorders) histories.push_back(r.get());
+  for (auto& r : run_histories) histories.push_back(&r->history());
+  // Whatever stops the run, what it has computed is written.
+  auto write_results = [&](const vbi::RunSummary& s) {
+    if (!out_dir.empty()) {
+      for (const HistoryRecorder* h : histories) std::cout << "  wrote " << h->write_csv(out_dir) << "\n";
+      std::cout << "  wrote " << vbi::write_events(out_dir, run) << "\n";
+      for (const auto& f : vbi::write_summary(out_dir, s, run, histories)) std::cout << "  wrote " << f << "\n";
+    }
+    if (structure_vtk) {
+      std::vector<std::string> files = structure_vtk->finish();
+      files.push_back(vehicle_vtk->finish());
+      print_paraview(files, structure_vtk->frames(), plan);
+    }
+  };
+  try {
+    summary.stats = run.run(bridge_obs, vbi_obs);
+  } catch (const SolverError& e) {
+    summary.stats = run.stats();
+    summary.status = RunStatus::failed(e.what()).text;
+    write_results(summary);
+    throw;
+  }
+  const RunStatus status = RunStatus::after_run(summary.stats.interrupted_by, summary.stats.steps, summary.stats.t_end);
+  summary.status = status.text;
 
-  // DAF of every recorded bridge displacement against the quasi-static crawl.
+  // DAF of every recorded bridge displacement against the quasi-static crawl (of the whole
+  // crossing: a run stopped early has none).
   std::vector<int> eqs;
   std::vector<std::pair<const HistoryRecorder*, std::size_t>> channels;
-  for (std::size_t i = 0; i < deck.recorders.size(); ++i) {
+  for (std::size_t i = 0; i < deck.recorders.size() && status.complete(); ++i) {
     const RecorderSpec& r = deck.recorders[i];
     if (r.type != "node_history" || r.quantity != "displacement") continue;
     for (std::size_t k = 0; k < r.dofs.size(); ++k) {
@@ -64,7 +94,8 @@ int run_vbi_command(const std::string& deck_path, const std::string& out_dir, co
       channels.emplace_back(bridge_recorders[i].get(), k);
     }
   }
-  const std::vector<double> statics = vbi::crawl_static_peaks(*deck.model, map, *problem, settings, eqs);
+  const std::vector<double> statics =
+      eqs.empty() ? std::vector<double>{} : vbi::crawl_static_peaks(*deck.model, map, *problem, settings, eqs);
   for (std::size_t i = 0; i < eqs.size(); ++i) {
     const auto& [rec, k] = channels[i];
     const Peak& p = rec->peaks()[k];
@@ -73,12 +104,9 @@ int run_vbi_command(const std::string& deck_path, const std::string& out_dir, co
                             statics[i] != 0 ? dynamic / statics[i] : 0.0});
   }
 
-  std::vector<const HistoryRecorder*> histories;
-  for (auto& r : bridge_recorders) histories.push_back(r.get());
-  for (auto& r : run_histories) histories.push_back(&r->history());
   const auto& st = summary.stats;
-  std::printf("\nVehicle-bridge run: %s coupling, dt = %g s, %ld steps to t = %g s\n", summary.coupling.c_str(),
-              settings.dt, st.steps, settings.dt * static_cast<double>(st.steps));
+  std::printf("\nVehicle-bridge run: %s coupling, dt = %g s, %ld steps to t = %g s%s%s\n", summary.coupling.c_str(),
+              settings.dt, st.steps, st.t_end, status.complete() ? "" : ": ", status.complete() ? "" : status.text.c_str());
   std::printf("  iterations per step: mean %.2f, max %d; steps not converged: %ld\n",
               static_cast<double>(st.total_iterations) / static_cast<double>(std::max<long>(1, st.steps)),
               st.max_iterations, st.unconverged_steps);
@@ -86,17 +114,9 @@ int run_vbi_command(const std::string& deck_path, const std::string& out_dir, co
               st.wall_seconds, 1e6 * st.wall_seconds / static_cast<double>(std::max<long>(1, st.steps)),
               st.factorizations, st.bridge_solves);
   std::cout << vbi::summary_markdown(summary, run, histories);
-  if (!out_dir.empty()) {
-    for (const HistoryRecorder* h : histories) std::cout << "  wrote " << h->write_csv(out_dir) << "\n";
-    std::cout << "  wrote " << vbi::write_events(out_dir, run) << "\n";
-    for (const auto& f : vbi::write_summary(out_dir, summary, run, histories)) std::cout << "  wrote " << f << "\n";
-  }
-  if (structure_vtk) {
-    std::vector<std::string> files = structure_vtk->finish();
-    files.push_back(vehicle_vtk->finish());
-    print_paraview(files, structure_vtk->frames(), plan);
-  }
-  return 0;
+  write_results(summary);
+  status.report_interruption(out_dir);
+  return status.exit_code();
 }
 
 }  // namespace trestle::app

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -9,12 +10,14 @@
 #include <memory>
 
 #include "core/dof_map.hpp"
+#include "io/atomic_file.hpp"
 #include "io/deck.hpp"
 #include "io/recorders.hpp"
 #include "io/transient_setup.hpp"
 #include "io/vtk/structure_series.hpp"
 #include "plugins/vbi/vbi_problem.hpp"
 #include "reports.hpp"
+#include "run_status.hpp"
 #include "solvers/transient.hpp"
 
 namespace trestle::app {
@@ -50,6 +53,33 @@ class Progress final : public StepObserver {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
+// summary.md: how the run ended, and the peaks of every recorded quantity.
+std::string write_summary(const std::string& dir, const Deck& deck, const RunStatus& status,
+                          const std::vector<std::unique_ptr<HistoryRecorder>>& recorders) {
+  AtomicFile file(dir + "/summary.md");
+  std::ostream& o = file.stream();
+  o << "# " << (deck.title.empty() ? deck.path : deck.title) << "\n\nstatus: " << status.text << "\n\n";
+  o << "| quantity | unit | max | at t (s) | min | at t (s) |\n|---|---|---:|---:|---:|---:|\n";
+  char line[512];
+  for (const auto& r : recorders)
+    for (std::size_t k = 0; k < r->channels().size(); ++k) {
+      const Peak& p = r->peaks()[k];
+      std::snprintf(line, sizeof line, "| %s:%s | %s | %.6g | %.4f | %.6g | %.4f |\n", r->name().c_str(),
+                    r->channels()[k].name.c_str(), r->channels()[k].unit.c_str(), p.max, p.t_max, p.min, p.t_min);
+      o << line;
+    }
+  file.commit();
+  return file.path();
+}
+
+// What the run has recorded, complete or not: the recorders' CSV files, peaks, the summary.
+void write_results(const std::string& dir, const Deck& deck, const RunStatus& status,
+                   const std::vector<std::unique_ptr<HistoryRecorder>>& recorders) {
+  for (const auto& r : recorders) std::cout << "  wrote " << r->write_csv(dir) << "\n";
+  std::cout << "  wrote " << write_peaks_csv(dir, recorders) << "\n";
+  std::cout << "  wrote " << write_summary(dir, deck, status, recorders) << "\n";
+}
+
 }  // namespace
 
 int run_transient_command(const std::string& deck_path, const std::string& out_dir, const ParaviewOverrides& paraview,
@@ -75,11 +105,20 @@ int run_transient_command(const std::string& deck_path, const std::string& out_d
     observers.push_back(vtk.get());
   }
 
-  const TransientStats stats = run_transient(*deck.model, map, s, observers);
-  std::printf("\nTransient analysis: %s, %s, dt = %g s, %ld steps to t = %g s\n",
+  TransientStats stats;
+  try {
+    stats = run_transient(*deck.model, map, s, observers);
+  } catch (const SolverError& e) {
+    // The steps before the failure are kept: they show how the response went wrong.
+    if (!out_dir.empty()) write_results(out_dir, deck, RunStatus::failed(e.what()), recorders);
+    if (vtk) print_paraview(vtk->finish(), vtk->frames(), plan);
+    throw;
+  }
+  const RunStatus status = RunStatus::after_run(stats.interrupted_by, stats.steps, stats.t_end);
+  std::printf("\nTransient analysis: %s, %s, dt = %g s, %ld steps to t = %g s%s%s\n",
               s.method == TransientMethod::modal ? "modal superposition" : "direct integration",
               deck.transient.integrator == "generalized_alpha" ? "generalized-alpha" : "Newmark", s.dt, stats.steps,
-              s.dt * static_cast<double>(stats.steps));
+              stats.t_end, status.complete() ? "" : ": ", status.complete() ? "" : status.text.c_str());
   if (rayleigh.any()) std::printf("  Rayleigh damping: alpha = %.6g 1/s, beta = %.6g s\n", rayleigh.alpha, rayleigh.beta);
   if (s.method == TransientMethod::modal)
     std::printf("  %d modes, %.4g to %.4g Hz\n", stats.n_modes, stats.modal_frequencies_hz.front(),
@@ -87,7 +126,7 @@ int run_transient_command(const std::string& deck_path, const std::string& out_d
   else
     std::printf("  effective matrix factored %d time(s)\n", stats.factorizations);
   std::printf("  wall time %.3f s (%.1f us a step)\n", stats.wall_seconds,
-              1e6 * stats.wall_seconds / static_cast<double>(stats.steps));
+              1e6 * stats.wall_seconds / static_cast<double>(std::max<long>(1, stats.steps)));
   if (!recorders.empty()) {
     std::printf("\n  %-28s %-9s %13s %10s %13s %10s\n", "peaks", "unit", "max", "at t (s)", "min", "at t (s)");
     for (const auto& r : recorders)
@@ -97,12 +136,10 @@ int run_transient_command(const std::string& deck_path, const std::string& out_d
                     r->channels()[k].unit.c_str(), p.max, p.t_max, p.min, p.t_min);
       }
   }
-  if (!out_dir.empty()) {
-    for (const auto& r : recorders) std::cout << "  wrote " << r->write_csv(out_dir) << "\n";
-    std::cout << "  wrote " << write_peaks_csv(out_dir, recorders) << "\n";
-  }
+  if (!out_dir.empty()) write_results(out_dir, deck, status, recorders);
   if (vtk) print_paraview(vtk->finish(), vtk->frames(), plan);
-  return 0;
+  status.report_interruption(out_dir);
+  return status.exit_code();
 }
 
 }  // namespace trestle::app

@@ -1,5 +1,6 @@
 #include "elements/register_elements.hpp"
 
+#include "core/input_limits.hpp"
 #include "elements/beam2d.hpp"
 #include "elements/frame3d.hpp"
 #include "elements/grillage.hpp"
@@ -198,10 +199,13 @@ void build_grillage(const ItemInput& in, Model& model) {
   g.origin = p.vector3("origin");
   g.length = p.real("length");
   g.width = p.real("width");
+  // Refused before a node is made: the counts are checked as read, before they become ints.
+  const double n_stations = static_cast<double>(p.integer("n_div")) + 1 +
+                            (p.has("stations") ? static_cast<double>(p.reals("stations").size()) : 0.0);
+  check_node_count(input_limits(model), static_cast<double>(p.integer("n_lines")) * n_stations, p.where("n_div"),
+                   "grillage '" + g.id + "': n_lines x (n_div + 1)");
   g.n_lines = static_cast<int>(p.integer("n_lines"));
   g.n_div = static_cast<int>(p.integer("n_div"));
-  if (g.n_div > 1000000 || g.n_lines > 10000)
-    throw InputError(in.where, "grillage '" + g.id + "': n_lines or n_div is beyond any sensible mesh");
   if (p.has("stations")) g.extra_stations = p.reals("stations");
   g.material = &model.material(p.text("material"), p.where("material"));
   if (p.has("thickness")) g.thickness = p.real("thickness");

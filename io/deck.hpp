@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/input_limits.hpp"
 #include "core/model.hpp"
 #include "core/registries.hpp"
 
@@ -55,6 +56,7 @@ struct TransientDeckSettings {
   };
   std::vector<NodeValue> initial_displacement, initial_velocity;
   SourceLocation where;
+  SourceLocation steps_where;  // the duration or n_steps attribute
 };
 
 struct RayleighDeckSettings {
@@ -107,10 +109,13 @@ struct Deck {
 // Reads and validates a deck, building its model with the classes in `registries`. Throws
 // InputError (file:line:column: message) on any problem in the file or the files it includes.
 // Plugins the deck names (<plugin file=...>) extend a copy of `registries` for this deck only.
-Deck read_deck(const std::string& path, const Registries& registries);
+// Sizes beyond `limits` (steps, nodes, history memory) are InputErrors raised before anything
+// is allocated; the limits stay with the model (core/input_limits.hpp).
+Deck read_deck(const std::string& path, const Registries& registries, const InputLimits& limits = {});
 // The same from text in memory; `name` stands for the file in messages and is the base of
 // relative include paths.
-Deck read_deck_text(const std::string& name, std::string text, const Registries& registries);
+Deck read_deck_text(const std::string& name, std::string text, const Registries& registries,
+                    const InputLimits& limits = {});
 
 // Schemas of the deck's own structure (root, model, include, analysis, references), for the
 // generated reference.

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <cstdio>
 #include <set>
 
 #include "core/plugin_loader.hpp"
@@ -197,7 +198,7 @@ using ChildResolver = std::function<const Schema*(std::string_view tag)>;
 
 class XmlReader {
  public:
-  explicit XmlReader(const Registries& r) : registries_(&r) {}
+  XmlReader(const Registries& r, const InputLimits& limits) : registries_(&r), limits_(limits) {}
 
   // Parses a document and returns its root element, checking that it is `<expected_root>`
   // with a supported version.
@@ -303,6 +304,9 @@ class XmlReader {
     const SourceText& src = source_of(root);
     for (pugi::xml_node c : root.children("plugin")) {
       const ItemInput in = item(c, src, schema);
+      if (!limits_.file_root.empty())
+        throw InputError(in.params.where("file"), "this deck may not load plugins (it is read with a file root, " +
+                                                      limits_.file_root + ")");
       if (!extended_) {
         extended_ = std::make_unique<Registries>(*registries_);
         registries_ = extended_.get();
@@ -323,8 +327,12 @@ class XmlReader {
     const ItemInput inc = item(c, src, schema);
     std::error_code ec;
     if (active_.empty()) active_.push_back(fs::weakly_canonical(src.path(), ec).string());  // the deck itself
-    const fs::path base = fs::path(src.path()).parent_path();
-    const fs::path file = base / inc.params.text("file");
+    fs::path file;
+    try {
+      file = input_file_path(limits_, src.path(), inc.params.text("file"), inc.params.where("file"));
+    } catch (const InputError& e) {
+      throw InputError(e.where(), "cannot include: " + e.message());
+    }
     const std::string key = fs::weakly_canonical(file, ec).string();
     if (ec) throw InputError(inc.params.where("file"), "cannot include '" + file.string() + "': " + ec.message());
     if (std::find(active_.begin(), active_.end(), key) != active_.end()) {
@@ -367,6 +375,7 @@ class XmlReader {
   }
 
   const Registries* registries_;
+  const InputLimits& limits_;
   std::unique_ptr<Registries> extended_;  // the given registries and the deck's plugins
   std::vector<std::unique_ptr<pugi::xml_document>> documents_;
   std::vector<std::unique_ptr<SourceText>> sources_;
@@ -421,7 +430,7 @@ void read_node_values(const ItemInput& t, const char* tag, const Model& model,
   }
 }
 
-void read_dynamics(const ItemInput& analysis, Deck& deck) {
+void read_dynamics(const ItemInput& analysis, Deck& deck, const InputLimits& limits) {
   for (const ItemInput* t : analysis.children_named("transient")) {
     const auto& p = t->params;
     auto& s = deck.transient;
@@ -429,9 +438,15 @@ void read_dynamics(const ItemInput& analysis, Deck& deck) {
     s.where = t->where;
     s.dt = p.real("dt");
     if (p.has("duration") == p.has("n_steps")) throw InputError(t->where, "<transient> needs duration or n_steps (one of them)");
+    s.steps_where = p.where(p.has("n_steps") ? "n_steps" : "duration");
     const double steps = p.has("n_steps") ? static_cast<double>(p.integer("n_steps")) : std::round(p.real("duration") / s.dt);
     if (steps < 1) throw InputError(p.where("duration"), "duration is shorter than one time step");
-    if (steps > 1e9) throw InputError(t->where, "the run would take " + std::to_string(steps) + " steps, more than the limit of 1e9");
+    if (!(steps <= limits.max_steps)) {  // also catches duration / dt overflowing to infinity
+      char text[256];
+      std::snprintf(text, sizeof text, "%s asks for %.3g steps (at least %s of history at 8 bytes a step); the limit is %.3g steps",
+                    p.has("n_steps") ? "n_steps" : "duration/dt", steps, describe_bytes(8 * steps).c_str(), limits.max_steps);
+      throw InputError(p.where(p.has("n_steps") ? "n_steps" : "duration"), text);
+    }
     s.n_steps = static_cast<long>(steps);
     s.integrator = p.text("integrator");
     s.beta = p.real("beta");
@@ -530,8 +545,27 @@ void read_recorders(const ItemInput& recorders, Deck& deck) {
   }
 }
 
-Deck read(std::unique_ptr<SourceText> source, const Registries& given) {
-  XmlReader reader(given);
+// The recorders keep their histories in memory until the run ends: refuse a run whose
+// histories would not fit, before it starts (an overnight run that dies of memory at 3 am
+// writes nothing).
+void check_history_memory(const Deck& deck, const InputLimits& limits) {
+  if (!deck.transient.given) return;
+  double bytes = 0;
+  for (const RecorderSpec& r : deck.recorders) {
+    const double channels = r.type == "element_forces" ? 12.0 : static_cast<double>(r.dofs.size());
+    // A row: the time and the channels, and the vector that holds them (about 40 bytes).
+    bytes += static_cast<double>(deck.transient.n_steps) / r.every * (8 * (1 + channels) + 40);
+  }
+  const double limit = limits.max_history_bytes > 0 ? limits.max_history_bytes : physical_memory_bytes();
+  if (bytes <= limit) return;
+  throw InputError(deck.transient.steps_where,
+                   "the recorders would keep about " + describe_bytes(bytes) + " of history over " +
+                       std::to_string(deck.transient.n_steps) + " steps, more than the " + describe_bytes(limit) +
+                       " this machine has; record every k-th step (every=) or shorten the run");
+}
+
+Deck read(std::unique_ptr<SourceText> source, const Registries& given, const InputLimits& limits) {
+  XmlReader reader(given, limits);
   const std::string path = source->path();
   pugi::xml_node root = reader.open(std::move(source), "trestle");
   reader.load_plugins(root);
@@ -547,6 +581,7 @@ Deck read(std::unique_ptr<SourceText> source, const Registries& given) {
   if (top.params.has("title")) deck.title = top.params.text("title");
   const ItemInput* model_in = top.children_named("model").front();
   deck.model = std::make_unique<Model>(static_cast<int>(model_in->params.integer("dimension")));
+  deck.model->extension<InputLimits>() = limits;
   build_model(model_in->children, registries, *deck.model);
   for (const ItemInput* a : top.children_named("analysis"))
     for (const ItemInput* m : a->children_named("modal")) {
@@ -555,22 +590,23 @@ Deck read(std::unique_ptr<SourceText> source, const Registries& given) {
     }
   for (const ItemInput* r : top.children_named("references")) read_references(*r, deck);
   for (const ItemInput* a : top.children_named("analysis")) {
-    read_dynamics(*a, deck);
+    read_dynamics(*a, deck, limits);
     for (const ItemInput& c : a->children)
       if (const ModelItemType* t = registries.analysis_items.find(c.tag)) t->build(c, *deck.model);
   }
   for (const ItemInput* r : top.children_named("recorders")) read_recorders(*r, deck);
+  check_history_memory(deck, limits);
   return deck;
 }
 
 }  // namespace
 
-Deck read_deck(const std::string& path, const Registries& registries) {
-  return read(std::make_unique<SourceText>(SourceText::load(path)), registries);
+Deck read_deck(const std::string& path, const Registries& registries, const InputLimits& limits) {
+  return read(std::make_unique<SourceText>(SourceText::load(path)), registries, limits);
 }
 
-Deck read_deck_text(const std::string& name, std::string text, const Registries& registries) {
-  return read(std::make_unique<SourceText>(name, std::move(text)), registries);
+Deck read_deck_text(const std::string& name, std::string text, const Registries& registries, const InputLimits& limits) {
+  return read(std::make_unique<SourceText>(name, std::move(text)), registries, limits);
 }
 
 std::vector<Schema> deck_structure_schemas(const Registries& registries) {

@@ -535,3 +535,75 @@ TEST_CASE("an include of a directory says it is not a file") {
 )"));
   expect_file_error(main, main, 3, 10, {"cannot include", "not a regular file"});
 }
+
+// Absurd sizes are refused while reading, before anything is allocated, at the attribute that
+// asks for them and with the estimate.
+TEST_CASE("a run of 1e12 steps is refused at its duration, with the memory it would take") {
+  expect_error(lines(R"(
+<trestle version="1">
+<model><node id="a"/></model>
+<analysis><transient dt="1e-9" duration="1000"/></analysis>
+</trestle>
+)"),
+               3, 32, {"duration/dt asks for 1e+12 steps", "at least 8 TB of history", "the limit is 1e+09 steps"});
+  expect_error(lines(R"(
+<trestle version="1">
+<model><node id="a"/></model>
+<analysis><transient dt="1e-300" duration="1e300"/></analysis>
+</trestle>
+)"),
+               3, 34, {"duration/dt asks for inf steps"});
+}
+
+TEST_CASE("a grillage of 1e9 nodes is refused at n_div, with the memory it would take") {
+  expect_error(lines(R"(
+<trestle version="1">
+<model>
+<material id="s" E="2e11" nu="0.3" density="7850"/>
+<grillage id="deck" length="30" width="10" n_lines="1000" n_div="999999" thickness="0.2" material="s"/>
+</model>
+</trestle>
+)"),
+               4, 59, {"grillage 'deck': n_lines x (n_div + 1) asks for 1e+09 nodes", "at least 1 TB", "the limit is 5e+07 nodes"});
+}
+
+TEST_CASE("histories that would not fit in memory are refused before the run") {
+  trestle::InputLimits limits;
+  limits.max_history_bytes = 1e6;
+  const std::string text = lines(R"(
+<trestle version="1">
+<model><node id="a"/></model>
+<analysis><transient dt="1e-3" n_steps="100000"/></analysis>
+<recorders><node_history name="u" node="a" dofs="ux uy uz"/></recorders>
+</trestle>
+)");
+  expect_error_from([&] { read_deck_text("test.xml", text, trestle::test::builtin(), limits); }, "test.xml", 3, 32,
+                    {"the recorders would keep about 7.2 MB of history over 100000 steps", "every="});
+  limits.max_history_bytes = 1e7;
+  CHECK_NOTHROW(read_deck_text("test.xml", text, trestle::test::builtin(), limits));
+}
+
+TEST_CASE("with a file root, a deck reads no file outside it and loads no plugin") {
+  TempDir dir;
+  const std::string outside = dir.write("outside.xml", "<fragment version=\"1\"><node id=\"b\"/></fragment>\n");
+  trestle::InputLimits limits;
+  limits.file_root = (dir.path / "root").string();
+  fs::create_directories(limits.file_root);
+  const std::string include = lines(R"(
+<trestle version="1">
+<model><include file="../outside.xml"/></model>
+</trestle>
+)");
+  const std::string name = (dir.path / "root" / "deck.xml").string();
+  expect_error_from([&] { read_deck_text(name, include, trestle::test::builtin(), limits); }, name, 2, 17,
+                    {"cannot include", "is outside", "the only directory this deck may read"});
+  CHECK_NOTHROW(read_deck_text(name, include, trestle::test::builtin()));  // without a root it may
+  const std::string plugin = lines(R"(
+<trestle version="1">
+<plugin file="plugin.so"/>
+<model/>
+</trestle>
+)");
+  expect_error_from([&] { read_deck_text(name, plugin, trestle::test::builtin(), limits); }, name, 2, 9,
+                    {"this deck may not load plugins"});
+}

@@ -125,7 +125,7 @@ TEST_CASE("transient deck errors name the place") {
   CHECK_THROWS_WITH(test::deck(oscillator("", "<transient dt=\"0.001\" n_steps=\"5\" initial=\"static\" initial_case=\"x\"/>")),
                     Catch::Matchers::Contains("no nodal_load has case 'x'"));
   CHECK_THROWS_WITH(test::deck(oscillator("", "<transient dt=\"1e-9\" duration=\"10\"/>")),
-                    Catch::Matchers::Contains("more than the limit"));
+                    Catch::Matchers::Contains("asks for 1e+10 steps") && Catch::Matchers::Contains("the limit is 1e+09 steps"));
   CHECK_THROWS_WITH(test::deck(oscillator("<nodal_load node=\"a\" fz=\"1\" function=\"nope\"/>\n", "")),
                     Catch::Matchers::Contains("no time function with id 'nope'"));
 }

@@ -2,6 +2,7 @@
 // vehicles placed on lanes, road profiles, and the <vbi> coupling settings.
 #include <filesystem>
 
+#include "core/input_limits.hpp"
 #include "core/registries.hpp"
 #include "plugins/vbi/register_vbi.hpp"
 #include "plugins/vbi/vbi_problem.hpp"
@@ -207,8 +208,8 @@ void build_road(const ItemInput& in, Model& model) {
       road->left = road->right = smooth_road();
     } else if (type == "csv") {
       if (!p.has("file")) throw InputError(in.where, "a csv road needs file");
-      const auto path = std::filesystem::path(in.where.file).parent_path() / p.text("file");
-      road->left = road->right = read_profile_csv(path.string());
+      const std::string path = input_file_path(input_limits(model), in.where.file, p.text("file"), p.where("file"));
+      road->left = road->right = read_profile_csv(path);
     } else {
       IsoRoughnessOptions o;
       o.road_class = p.text("class")[0];

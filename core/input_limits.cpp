@@ -1,0 +1,58 @@
+#include "core/input_limits.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+
+#include "core/model.hpp"
+
+namespace trestle {
+
+const InputLimits& input_limits(const Model& model) {
+  static const InputLimits defaults;
+  const InputLimits* l = model.find_extension<InputLimits>();
+  return l ? *l : defaults;
+}
+
+std::string input_file_path(const InputLimits& limits, const std::string& base_file, const std::string& relative,
+                            const SourceLocation& where) {
+  namespace fs = std::filesystem;
+  const fs::path file = fs::path(base_file).parent_path() / relative;
+  std::error_code ec;
+  if (!limits.file_root.empty()) {
+    const fs::path root = fs::weakly_canonical(limits.file_root, ec);
+    const fs::path full = fs::weakly_canonical(file, ec);
+    const auto [end, ignored] = std::mismatch(root.begin(), root.end(), full.begin(), full.end());
+    if (ec || end != root.end())
+      throw InputError(where, "'" + relative + "' is outside " + limits.file_root + ", the only directory this deck may read");
+  }
+  if (fs::exists(file, ec) && !fs::is_regular_file(file, ec))
+    throw InputError(where, "'" + file.string() + "' is not a regular file");
+  return file.string();
+}
+
+std::string describe_bytes(double bytes) {
+  const char* units[] = {"B", "kB", "MB", "GB", "TB", "PB", "EB"};
+  int u = 0;
+  while (bytes >= 1000 && u < 6) bytes /= 1000, ++u;
+  char text[48];
+  std::snprintf(text, sizeof text, "%.3g %s", bytes, units[u]);
+  return text;
+}
+
+void check_node_count(const InputLimits& limits, double n_nodes, const SourceLocation& where, const std::string& what) {
+  if (n_nodes <= limits.max_nodes) return;
+  char text[160];
+  std::snprintf(text, sizeof text, " asks for %.3g nodes (at least %s of matrices at 1 kB a node); the limit is %.3g nodes",
+                n_nodes, describe_bytes(1e3 * n_nodes).c_str(), limits.max_nodes);
+  throw InputError(where, what + text);
+}
+
+double physical_memory_bytes() {
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
+  return pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 1e18;
+}
+
+}  // namespace trestle

@@ -113,7 +113,11 @@ void CholmodFactor::factor(const SparseMatrix& A, double min_rcond) {
   }
   cholmod_factorize(&a, impl_->L, &c);
   if (c.status == CHOLMOD_NOT_POSDEF || impl_->L->minor < impl_->L->n) {
-    const int col = weakest_column(impl_->L, A, &c);
+    // The factorization broke down at pivot `minor`: that column (in the input's numbering) is
+    // the one to name. Only a failure without a minor falls back to the weakest pivot.
+    const auto* perm = static_cast<const int*>(impl_->L->Perm);
+    const auto minor = static_cast<int>(impl_->L->minor);
+    const int col = impl_->L->minor < impl_->L->n ? (perm ? perm[minor] : minor) : weakest_column(impl_->L, A, &c);
     throw NotPositiveDefinite(col, "matrix is not positive definite");
   }
   if (c.status < CHOLMOD_OK) throw SolverError("CHOLMOD factorization failed (status " + std::to_string(c.status) + ")");

@@ -54,6 +54,14 @@ double divergence_bound(const Model& model) {
   return 1e6 * std::max(1.0, std::sqrt(d2));
 }
 
+ModelError singular_effective_matrix(const DofMap& map, int column) {
+  const std::string where = column >= 0 && static_cast<std::size_t>(column) < map.n_free()
+                                ? map.describe(map.free_dof(static_cast<std::size_t>(column)))
+                                : "an unknown DOF";
+  return ModelError("the effective matrix of the time step (M, C and K combined) is singular at " + where +
+                    ": the load reaches a DOF that no mass, damping or stiffness acts on; fix it or connect it");
+}
+
 ResponseGuard structure_guard(const Model& model, const DofMap& map, std::string subject) {
   return ResponseGuard(std::move(subject), divergence_bound(model),
                        [&map](Eigen::Index i) { return map.describe(map.free_dof(static_cast<std::size_t>(i))); });

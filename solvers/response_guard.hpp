@@ -34,6 +34,10 @@ class ResponseGuard {
 // its nodes' bounding box, at least 1 m). A rotation is held to the same number of radians.
 double divergence_bound(const Model& model);
 
+// The ModelError for an effective matrix (cm M + cc C + ck K) that cannot be factored:
+// `column` (NotPositiveDefinite::column(), a free equation) named by node and DOF.
+ModelError singular_effective_matrix(const DofMap& map, int column);
+
 // A guard over the free DOFs of a model, entries named by node and DOF.
 ResponseGuard structure_guard(const Model& model, const DofMap& map, std::string subject = "bridge");
 

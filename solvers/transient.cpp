@@ -242,8 +242,12 @@ TransientStats run_transient(const Model& model, const DofMap& map, const Transi
   if (!(s.dt > 0)) throw ModelError("the time step must be positive");
   if (s.n_steps < 1) throw ModelError("a transient analysis needs at least one step");
   const auto start = std::chrono::steady_clock::now();
-  TransientStats stats = s.method == TransientMethod::direct ? run_direct(model, map, s, observers)
-                                                             : run_modal(model, map, s, observers);
+  TransientStats stats;
+  try {
+    stats = s.method == TransientMethod::direct ? run_direct(model, map, s, observers) : run_modal(model, map, s, observers);
+  } catch (const NotPositiveDefinite& e) {
+    throw singular_effective_matrix(map, e.column());
+  }
   stats.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return stats;
 }

@@ -128,3 +128,13 @@ TEST_CASE("an interrupt stops a transient run at the end of the step it arrives 
   CHECK(interrupted_exit_code(SIGINT) == 130);
   CHECK(interrupted_exit_code(SIGTERM) == 143);
 }
+
+TEST_CASE("a load on a DOF that nothing holds is a singular effective matrix, named by node and DOF") {
+  // ry of node a has no mass, damping or stiffness, and the moment my loads it.
+  std::string text = mass_deck("4", "0", spring, "<transient dt=\"0.001\" n_steps=\"10\"/>");
+  const std::string fix = "<fix node=\"a\" dofs=\"ux ry\"/>";
+  text.replace(text.find(fix), fix.size(), "<fix node=\"a\" dofs=\"ux\"/><nodal_load node=\"a\" my=\"1\"/>");
+  CHECK_THROWS_AS(run(test::deck(text)), ModelError);
+  CHECK_THROWS_WITH(run(test::deck(text)), Contains("effective matrix of the time step") &&
+                                               Contains("is singular at node 'a' DOF ry") && Contains("fix it or connect it"));
+}

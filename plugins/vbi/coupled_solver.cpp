@@ -57,7 +57,11 @@ CoupledRun::CoupledRun(const Model& model, const DofMap& map, const VbiProblem& 
   bridge_ = std::make_unique<SparseSystem>(std::move(K), std::move(M), std::move(C), s.rayleigh);
   bridge_->keep_only(excited);
 
-  bridge_int_ = std::make_unique<GeneralizedAlpha>(*bridge_, s.dt, s.integrator);
+  try {
+    bridge_int_ = std::make_unique<GeneralizedAlpha>(*bridge_, s.dt, s.integrator);
+  } catch (const NotPositiveDefinite& e) {
+    throw singular_effective_matrix(map, e.column());
+  }
   const auto n = static_cast<std::size_t>(map.n_free());
   influence_limit_ = std::max<std::size_t>(64, static_cast<std::size_t>(3e7) / std::max<std::size_t>(1, n));
 

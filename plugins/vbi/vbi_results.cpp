@@ -42,7 +42,8 @@ RunHistory::RunHistory(std::string name, std::vector<std::pair<HistoryRecorder::
     : current_(std::make_shared<const CoupledRun*>(nullptr)) {
   std::vector<HistoryRecorder::Channel> plain;
   for (auto& [channel, value] : channels) {
-    channel.value = [current = current_, value](const ResponseView&) { return value(**current); };
+    // value = value: clang 14 cannot capture a structured binding by name (C++20 allows it).
+    channel.value = [current = current_, value = value](const ResponseView&) { return value(**current); };
     plain.push_back(std::move(channel));
   }
   history_ = std::make_unique<HistoryRecorder>(std::move(name), std::move(plain), every);

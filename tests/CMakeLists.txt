@@ -25,6 +25,7 @@ trestle_test(test_transient_decks)
 trestle_test(test_vbi)
 target_link_libraries(test_vbi PRIVATE trestle::vbi)
 trestle_test(test_roughness)
+trestle_test(test_robustness)
 target_link_libraries(test_roughness PRIVATE trestle::vbi)
 
 # The committed deck reference must equal what the program generates.
@@ -59,3 +60,7 @@ set_tests_properties("paraview script renders a run" PROPERTIES SKIP_REGULAR_EXP
 trestle_test(test_seed_lab)
 target_sources(test_seed_lab PRIVATE ${PROJECT_SOURCE_DIR}/apps/trestle/study_runner.cpp)
 target_link_libraries(test_seed_lab PRIVATE trestle::vbi)
+# A long trestle transient run stopped by SIGINT and SIGTERM: exit status, summary, whole CSV rows.
+add_test(NAME "an interrupted run writes what it has and exits 130 or 143"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_interrupt.sh $<TARGET_FILE:trestle> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/interrupt)

@@ -2,10 +2,10 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 
 #include "core/assembly.hpp"
+#include "io/atomic_file.hpp"
 #include "io/csv_writer.hpp"
 #include "solvers/cholmod_factor.hpp"
 #include "solvers/static_solver.hpp"
@@ -42,7 +42,8 @@ RunHistory::RunHistory(std::string name, std::vector<std::pair<HistoryRecorder::
     : current_(std::make_shared<const CoupledRun*>(nullptr)) {
   std::vector<HistoryRecorder::Channel> plain;
   for (auto& [channel, value] : channels) {
-    channel.value = [current = current_, value](const ResponseView&) { return value(**current); };
+    // value = value: clang 14 cannot capture a structured binding by name (C++20 allows it).
+    channel.value = [current = current_, value = value](const ResponseView&) { return value(**current); };
     plain.push_back(std::move(channel));
   }
   history_ = std::make_unique<HistoryRecorder>(std::move(name), std::move(plain), every);
@@ -155,9 +156,10 @@ std::vector<std::string> write_summary(const std::string& dir, const RunSummary&
                                        const std::vector<const HistoryRecorder*>& histories) {
   const std::string json_path = dir + "/summary.json", md_path = dir + "/summary.md";
   {
-    std::ofstream j(json_path);
+    AtomicFile file(json_path);
+    std::ostream& j = file.stream();
     j.precision(17);
-    j << "{\n  \"deck\": " << json(s.deck) << ",\n  \"coupling\": " << json(s.coupling) << ",\n  \"dt_s\": " << s.dt
+    j << "{\n  \"deck\": " << json(s.deck) << ",\n  \"status\": " << json(s.status) << ",\n  \"coupling\": " << json(s.coupling) << ",\n  \"dt_s\": " << s.dt
       << ",\n  \"steps\": " << s.stats.steps << ",\n  \"wall_s\": " << s.stats.wall_seconds
       << ",\n  \"iterations_mean\": " << static_cast<double>(s.stats.total_iterations) / std::max<long>(1, s.stats.steps)
       << ",\n  \"iterations_max\": " << s.stats.max_iterations << ",\n  \"unconverged_steps\": " << s.stats.unconverged_steps
@@ -187,11 +189,11 @@ std::vector<std::string> write_summary(const std::string& dir, const RunSummary&
       first = false;
     }
     j << "\n  ]\n}\n";
-    if (!j) throw std::runtime_error("cannot write '" + json_path + "'");
+    file.commit();
   }
-  std::ofstream m(md_path);
-  m << "# " << s.deck << "\n\n" << summary_markdown(s, run, histories);
-  if (!m) throw std::runtime_error("cannot write '" + md_path + "'");
+  AtomicFile m(md_path);
+  m.stream() << "# " << s.deck << "\n\nstatus: " << s.status << "\n\n" << summary_markdown(s, run, histories);
+  m.commit();
   return {json_path, md_path};
 }
 
@@ -203,7 +205,7 @@ std::string write_events(const std::string& dir, const CoupledRun& run) {
         .cell(std::string(e.lift_off ? "lift-off" : "landing"));
     w.end_row();
   }
-  return w.path();
+  return w.close();
 }
 
 }  // namespace trestle::vbi

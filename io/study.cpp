@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "io/atomic_file.hpp"
 #include "io/source_text.hpp"
 
 namespace trestle {
@@ -237,7 +238,8 @@ std::vector<StudyCase> write_case_decks(const StudySpec& study, const std::strin
     char file[32];
     std::snprintf(file, sizeof file, "case_%03zu.xml", c.index);
     c.deck_path = (fs::path(dir) / file).string();
-    if (!doc.save_file(c.deck_path.c_str(), "  ")) throw std::runtime_error("cannot write '" + c.deck_path + "'");
+    const std::string temporary = temporary_name_for(c.deck_path);
+    publish_file(temporary, c.deck_path, doc.save_file(temporary.c_str(), "  "));
     cases.push_back(std::move(c));
   }
   return cases;

@@ -101,6 +101,9 @@ file(WRITE "${study}" "<study version=\"1\" name=\"cli_${tag}\" deck=\"${SOURCE}
   <parameter name=\"dt\" element=\"//transient\" attribute=\"dt\" values=\"0 0.002\"/>
   <result name=\"d\" history=\"midspan\"/>\n</study>\n")
 run_trestle(study "${study}" --out "${bad_dir}/trestle_cli_study_${tag}" --jobs 2)
+if(NOT EXISTS "${bad_dir}/trestle_cli_study_${tag}/cli_${tag}.csv")
+  message(FATAL_ERROR "trestle study wrote no table (exit code ${rc})\nstdout:\n${out}\nstderr:\n${err}")
+endif()
 file(READ "${bad_dir}/trestle_cli_study_${tag}/cli_${tag}.csv" table)
 file(REMOVE_RECURSE "${study}" "${bad_dir}/trestle_cli_study_${tag}")
 if(NOT rc EQUAL 5)

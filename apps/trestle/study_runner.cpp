@@ -5,12 +5,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <map>
 #include <mutex>
 #include <thread>
 
 #include "core/dof_map.hpp"
+#include "io/atomic_file.hpp"
 #include "io/csv_writer.hpp"
 #include "io/deck.hpp"
 #include "io/recorders.hpp"
@@ -128,7 +128,8 @@ void write_study_tables(const StudySpec& study, const std::vector<StudyCase>& ca
   for (const auto& r : study.results) header.push_back(r.name);
   CsvWriter csv(out_dir + "/" + study.name + ".csv", header);
 
-  std::ofstream md(out_dir + "/" + study.name + ".md");
+  AtomicFile md_file(out_dir + "/" + study.name + ".md");
+  std::ostream& md = md_file.stream();
   md << "# " << (study.title.empty() ? "Study " + study.name : study.title) << "\n\n"
      << "Study `" << study.path << "` on `" << study.deck << "`; the deck of each case is in `" << study.name
      << "/`. Results are peaks over the run (abs: largest magnitude).\n\n|";
@@ -161,7 +162,8 @@ void write_study_tables(const StudySpec& study, const std::vector<StudyCase>& ca
     csv.end_row();
     md << "\n";
   }
-  if (!md) throw std::runtime_error("cannot write '" + out_dir + "/" + study.name + ".md'");
+  csv.close();
+  md_file.commit();
 }
 
 

@@ -5,10 +5,12 @@
 // docs/validation/seed-lab.md explains why.
 #include <catch2/catch.hpp>
 
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 
 #include "apps/trestle/study_runner.hpp"
+#include "core/interrupt.hpp"
 #include "plugins/vbi/register_vbi.hpp"
 #include "test_support.hpp"
 
@@ -146,5 +148,19 @@ TEST_CASE("a study's errors name the study file, line and column") {
     const std::string what = e.what();
     CHECK(what.find("bad.xml:2:") != std::string::npos);
     CHECK(what.find("matches nothing") != std::string::npos);
+  }
+}
+
+TEST_CASE("an interrupted study reports its cases as interrupted, not with partial peaks") {
+  const StudySpec study = read_study(test::source_path("examples/seed-lab/studies/lane.xml"));
+  const fs::path dir = fs::temp_directory_path() / "trestle_test_study_interrupted";
+  fs::remove_all(dir);
+  const auto cases = write_case_decks(study, dir.string());
+  request_interrupt(SIGINT);
+  const auto outcomes = app::run_study_cases(study, cases, 2, registries(), false);
+  clear_interrupt();
+  for (const auto& o : outcomes) {
+    CHECK_FALSE(o.ok);
+    CHECK(o.message.find("interrupted") != std::string::npos);
   }
 }

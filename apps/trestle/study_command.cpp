@@ -5,6 +5,7 @@
 #include <iostream>
 #include <thread>
 
+#include "core/interrupt.hpp"
 #include "io/deck.hpp"
 #include "io/study.hpp"
 #include "study_runner.hpp"
@@ -25,6 +26,10 @@ int run_study_command(const std::string& study_path, const std::string& out_dir_
   const auto failed = std::count_if(outcomes.begin(), outcomes.end(), [](const CaseOutcome& o) { return !o.ok; });
   std::cout << "  wrote " << out_dir << "/" << study.name << ".csv\n  wrote " << out_dir << "/" << study.name << ".md\n";
   if (failed > 0) std::cout << "  " << failed << " of " << cases.size() << " cases failed\n";
+  if (const int signal = interrupt_signal(); signal != 0) {
+    std::fprintf(stderr, "trestle: study interrupted; the cases that finished are in the table\n");
+    return interrupted_exit_code(signal);
+  }
   return failed > 0 ? 5 : 0;
 }
 

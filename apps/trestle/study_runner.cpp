@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "core/dof_map.hpp"
+#include "core/interrupt.hpp"
 #include "io/atomic_file.hpp"
 #include "io/csv_writer.hpp"
 #include "io/deck.hpp"
@@ -46,6 +47,14 @@ double peak_of(const HistoryRecorder& h, const StudyResult& r) {
   return std::max(std::abs(p.max), std::abs(p.min));
 }
 
+// A case cut short has no peaks to report: its row must say so, not show partial ones.
+[[noreturn]] void throw_interrupted(int signal, long steps, const TransientSettings& s) {
+  char text[128];
+  std::snprintf(text, sizeof text, "interrupted by signal %d at step %ld, t = %.6g s", signal, steps,
+                s.t0 + s.dt * static_cast<double>(steps));
+  throw std::runtime_error(text);
+}
+
 // Runs one case deck: a vehicle crossing when it places vehicles, else its transient analysis.
 std::vector<double> run_case(const StudySpec& study, const std::string& deck_path, const Registries& registries) {
   const Deck deck = read_deck(deck_path, registries);
@@ -69,9 +78,11 @@ std::vector<double> run_case(const StudySpec& study, const std::string& deck_pat
       histories[h->history().name()] = &h->history();
     }
     vbi::CoupledRun run(*deck.model, map, *problem, settings);
-    run.run(bridge_obs, vbi_obs);
+    const vbi::CoupledStats st = run.run(bridge_obs, vbi_obs);
+    if (st.interrupted_by != 0) throw_interrupted(st.interrupted_by, st.steps, settings);
   } else {
-    run_transient(*deck.model, map, settings, bridge_obs);
+    const TransientStats st = run_transient(*deck.model, map, settings, bridge_obs);
+    if (st.interrupted_by != 0) throw_interrupted(st.interrupted_by, st.steps, settings);
   }
   std::vector<double> out;
   for (const StudyResult& r : study.results) {
@@ -100,6 +111,10 @@ std::vector<CaseOutcome> run_study_cases(const StudySpec& study, const std::vect
     for (std::size_t k; (k = next++) < cases.size();) {
       const auto start = std::chrono::steady_clock::now();
       CaseOutcome& o = outcomes[k];
+      if (interrupt_signal() != 0) {
+        o.message = "not run: the study was interrupted";
+        continue;
+      }
       try {
         o.results = run_case(study, cases[k].deck_path, registries);
         o.ok = true;

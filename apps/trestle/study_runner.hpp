@@ -18,7 +18,8 @@ struct CaseOutcome {
 };
 
 // Runs every case on `threads` threads: a vehicle crossing when the case deck places vehicles,
-// else its transient analysis. Never throws for a failing case: its outcome says why.
+// else its transient analysis. Never throws for a failing case: its outcome says why. After
+// an interrupt (core/interrupt.hpp) the running cases fail as interrupted and no more start.
 std::vector<CaseOutcome> run_study_cases(const StudySpec& study, const std::vector<StudyCase>& cases,
                                          std::size_t threads, const Registries& registries, bool verbose);
 

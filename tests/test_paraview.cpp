@@ -23,9 +23,8 @@
 #include "io/transient_setup.hpp"
 #include "io/vtk/mode_shape_files.hpp"
 #include "io/vtk/structure_series.hpp"
-#include "plugins/vbi/register_vbi.hpp"
 #include "plugins/vbi/vehicle_series.hpp"
-#include "test_support.hpp"
+#include "test_support_vbi.hpp"
 
 using namespace trestle;
 using Catch::Matchers::WithinAbs;
@@ -34,16 +33,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const Registries& registries() {
-  static const Registries r = [] {
-    Registries x;
-    register_core_items(x);
-    register_elements(x);
-    vbi::register_vbi(x);
-    return x;
-  }();
-  return r;
-}
+const Registries& registries() { return test::with_vbi(); }
 
 std::string fresh_dir(const std::string& name) {
   const fs::path p = fs::temp_directory_path() / ("trestle_test_paraview_" + name);

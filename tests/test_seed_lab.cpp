@@ -11,8 +11,7 @@
 
 #include "apps/trestle/study_runner.hpp"
 #include "core/interrupt.hpp"
-#include "plugins/vbi/register_vbi.hpp"
-#include "test_support.hpp"
+#include "test_support_vbi.hpp"
 
 using namespace trestle;
 using Catch::Matchers::WithinRel;
@@ -20,16 +19,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const Registries& registries() {
-  static const Registries r = [] {
-    Registries x;
-    register_core_items(x);
-    register_elements(x);
-    vbi::register_vbi(x);
-    return x;
-  }();
-  return r;
-}
+const Registries& registries() { return test::with_vbi(); }
 
 struct Column {
   std::vector<double> displacement, acceleration, vehicle;  // peaks, in the study's case order

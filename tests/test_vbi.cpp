@@ -13,12 +13,11 @@
 #include "core/interrupt.hpp"
 #include "io/recorders.hpp"
 #include "io/transient_setup.hpp"
-#include "plugins/vbi/register_vbi.hpp"
 #include "plugins/vbi/time_step_check.hpp"
 #include "plugins/vbi/vbi_results.hpp"
 #include "solvers/cholmod_factor.hpp"
 #include "solvers/static_solver.hpp"
-#include "test_support.hpp"
+#include "test_support_vbi.hpp"
 
 using namespace trestle;
 using namespace trestle::vbi;
@@ -28,16 +27,7 @@ using Catch::Matchers::WithinRel;
 
 namespace {
 
-const Registries& registries() {
-  static const Registries r = [] {
-    Registries x;
-    register_core_items(x);
-    register_elements(x);
-    register_vbi(x);
-    return x;
-  }();
-  return r;
-}
+const Registries& registries() { return test::with_vbi(); }
 
 Deck vbi_deck(const std::string& text) { return read_deck_text("vbi.xml", text, registries()); }
 

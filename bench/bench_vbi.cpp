@@ -72,10 +72,10 @@ Timing run_vbi(const std::string& name, const std::string& text, const Registrie
   std::vector<StepObserver*> obs{&peak};
   std::vector<vbi::VbiObserver*> vbi_obs;
   const auto dir = std::filesystem::temp_directory_path() / "trestle_bench_vtk";
-  std::filesystem::remove_all(dir);
   std::unique_ptr<StructureSeries> structure;
   std::unique_ptr<vbi::VehicleSeries> vehicles;
   if (vtk_every > 0) {
+    std::filesystem::remove_all(dir);
     structure = std::make_unique<StructureSeries>(*d.model, map, dir.string(), FrameSchedule{vtk_every});
     vehicles = std::make_unique<vbi::VehicleSeries>(dir.string(), FrameSchedule{vtk_every});
     obs.push_back(structure.get());
@@ -83,7 +83,7 @@ Timing run_vbi(const std::string& name, const std::string& text, const Registrie
   }
   vbi::CoupledRun run(*d.model, map, *d.model->find_extension<vbi::VbiProblem>(), s);
   const auto st = run.run(obs, vbi_obs);
-  std::filesystem::remove_all(dir);
+  if (vtk_every > 0) std::filesystem::remove_all(dir);
   return {st.wall_seconds, static_cast<double>(st.total_iterations) / static_cast<double>(st.steps), st.bridge_solves, peak.min};
 }
 

@@ -10,6 +10,7 @@
 #include <vtkPoints.h>
 #include <vtkStringArray.h>
 
+#include <algorithm>
 #include <map>
 
 namespace trestle {

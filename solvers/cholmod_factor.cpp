@@ -22,6 +22,10 @@ struct CholmodFactor::Impl {
     common.print = 0;
     common.error_handler = nullptr;
     common.final_ll = 1;  // keep LL' so that rcond and pivots read directly
+    // Simplicial, not supernodal: with Debian's reference BLAS the supernodal factor's dense
+    // blocks make each solve 2-3x slower and the factor ~1.5x larger on beam and grillage
+    // models, from 455 to 50,000 equations (docs/performance.md); time stepping is solves.
+    common.supernodal = CHOLMOD_SIMPLICIAL;
   }
   ~Impl() {
     if (L) cholmod_free_factor(&L, &common);

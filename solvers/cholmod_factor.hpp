@@ -1,5 +1,5 @@
 #pragma once
-// A sparse Cholesky factor (CHOLMOD, supernodal, AMD/METIS ordering chosen by CHOLMOD) of a
+// A sparse Cholesky factor (CHOLMOD, simplicial LL', AMD/METIS ordering chosen by CHOLMOD) of a
 // symmetric positive definite matrix. Only the lower triangle of the input is read.
 // Owns its CHOLMOD workspace; not copyable; not safe to share between threads.
 

@@ -7,15 +7,20 @@
 //     moving three-axle train.
 //
 //   build/bench/bench_transient [--quick]
+//   build/bench/bench_transient --memory   the 1e5-DOF run alone, in a fresh process: its peak
+//                                          memory against the factor's size
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 
 #include "core/assembly.hpp"
 #include "core/dof_map.hpp"
 #include "elements/grillage.hpp"
+#include "solvers/equation_subset.hpp"
 #include "solvers/sparse_system.hpp"
 #include "solvers/transient.hpp"
 
@@ -25,6 +30,14 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+// Resident memory now (not the peak), MiB.
+double current_rss_mib() {
+  std::ifstream statm("/proc/self/statm");
+  long pages = 0, resident = 0;
+  statm >> pages >> resident;
+  return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / 1048576.0;
+}
+// Peak resident memory of the process so far, MiB.
 double rss_mib() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -86,15 +99,13 @@ void target_case() {
   // Bare per-step work: the same matrices over the same equations (those the force can set in
   // motion), one solve and the products a step needs (M a, and C v + K u fused as
   // K (u + beta v) + alpha M v).
-  const SparseMatrix K = assemble(*model, map, MatrixKind::stiffness), M = assemble(*model, map, MatrixKind::mass);
+  const SparseMatrix K = assemble(*model, map, MatrixKind::stiffness, Triangle::lower),
+                     M = assemble(*model, map, MatrixKind::mass, Triangle::lower);
   const SparseMatrix C(K.rows(), K.cols());
-  const std::vector<bool> excited = excited_by_loads(*model, map, s, K, M, C);
-  SparseSystem sys(K, M, C, s.rayleigh);
-  sys.keep_only(excited);
+  const EquationSubset excited(excited_by_loads(*model, map, s, K, M, C));
+  SparseSystem sys(excited.restrict(K), excited.restrict(M), excited.restrict(C), s.rayleigh);
   sys.factor_effective(1, 0.5 * dt, 0.25 * dt * dt);
-  Eigen::VectorXd u = Eigen::VectorXd::Random(map.n_free()), v = u, a = u, rhs(u.size()), x(u.size());
-  for (Eigen::Index i = 0; i < u.size(); ++i)
-    if (!excited[static_cast<std::size_t>(i)]) u[i] = v[i] = a[i] = 0;  // those equations stay at rest
+  Eigen::VectorXd u = Eigen::VectorXd::Random(sys.size()), v = u, a = u, rhs(u.size()), x(u.size());
   auto t0 = Clock::now();
   for (int k = 0; k < 2000; ++k) {
     rhs.setZero();
@@ -116,7 +127,7 @@ void target_case() {
 
   std::printf("Five-girder grillage, 20 m span, 200 divisions: %zu DOFs (%ld of them excited by the vertical force), "
               "one moving force, 2000 Newmark steps\n",
-              map.n_free(), static_cast<long>(sys.active_size()));
+              map.n_free(), static_cast<long>(sys.size()));
   std::printf("  bare per-step work (solve + 3 products)  %8.3f s  %7.1f us/step\n", bare, bare / 2 * 1e3);
   std::printf("  direct, factor once                      %8.3f s  %7.1f us/step  (%.2fx the bare work)\n", direct,
               direct / 2 * 1e3, direct / bare);
@@ -127,7 +138,7 @@ void target_case() {
   std::printf("  factor of the effective matrix %.2f MiB; peak RSS so far %.1f MiB\n\n", sys.factor_mib(), rss_mib());
 }
 
-void scaling(int n_lines, int n_div, long n_steps) {
+void scaling(int n_lines, int n_div, long n_steps, bool memory_only = false) {
   const double span = 30;
   auto model = grillage(n_lines, n_div, span);
   const std::vector<Axle> truck{{0, 6e4, 0}, {-4.3, 1.2e5, 0}, {-8.6, 1.2e5, 0}};
@@ -137,19 +148,27 @@ void scaling(int n_lines, int n_div, long n_steps) {
   TransientSettings s;
   s.dt = 1e-3;
   s.n_steps = n_steps;
-  const double before = rss_mib();
+  const double before = current_rss_mib();
   const TransientStats st = run_transient(*model, map, s, {});
   const double direct = st.wall_seconds;
-  std::printf("  %8zu DOFs (%7ld integrated)  %6ld steps  direct %8.3f s  %8.1f us/step  peak RSS %7.1f MiB (was %.1f), "
-              "factor %.1f MiB\n",
+  std::printf("  %8zu DOFs (%7ld integrated)  %6ld steps  direct %8.3f s  %8.1f us/step  peak RSS %7.1f MiB (%.1f before "
+              "the run), factor %.1f MiB\n",
               map.n_free(), st.integrated_equations, n_steps, direct, direct / static_cast<double>(n_steps) * 1e6,
               rss_mib(), before, st.factor_mib);
+  if (memory_only)
+    std::printf("  the run's peak memory: %.1f MiB over the model's, %.2fx the factor\n", rss_mib() - before,
+                (rss_mib() - before) / st.factor_mib);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  if (argc > 1 && std::strcmp(argv[1], "--memory") == 0) {
+    std::printf("Grillage under a moving three-axle train, the largest case alone:\n");
+    scaling(21, 800, 2000, true);
+    return 0;
+  }
   target_case();
   std::printf("Grillage under a moving three-axle train, time per step against size:\n");
   scaling(5, 40, 2000);

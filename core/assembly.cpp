@@ -25,7 +25,7 @@ bool contributes(const Element& e, MatrixKind kind) {
 // stored nonzero.
 template <class RowIndex, class ColIndex>
 SparseMatrix assemble_block(const Model& model, MatrixKind kind, Eigen::Index rows, Eigen::Index cols,
-                            RowIndex row_index, ColIndex col_index) {
+                            RowIndex row_index, ColIndex col_index, bool lower_only = false) {
   constexpr std::size_t chunk = 1u << 18;
   std::vector<Eigen::Triplet<double, int>> triplets;
   triplets.reserve(chunk);
@@ -52,7 +52,7 @@ SparseMatrix assemble_block(const Model& model, MatrixKind kind, Eigen::Index ro
       if (c[j] < 0) continue;
       for (std::size_t i = 0; i < dofs.size(); ++i) {
         const double v = ke(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
-        if (r[i] >= 0 && v != 0.0) triplets.emplace_back(r[i], c[j], v);
+        if (r[i] >= 0 && v != 0.0 && (!lower_only || r[i] >= c[j])) triplets.emplace_back(r[i], c[j], v);
       }
     }
     if (triplets.size() >= chunk) flush();
@@ -63,10 +63,10 @@ SparseMatrix assemble_block(const Model& model, MatrixKind kind, Eigen::Index ro
 }
 }  // namespace
 
-SparseMatrix assemble(const Model& model, const DofMap& map, MatrixKind kind) {
+SparseMatrix assemble(const Model& model, const DofMap& map, MatrixKind kind, Triangle part) {
   const auto n = static_cast<Eigen::Index>(map.n_free());
   auto eq = [&](const DofRef& d) { return map.equation(d.node, d.dof); };
-  return assemble_block(model, kind, n, n, eq, eq);
+  return assemble_block(model, kind, n, n, eq, eq, part == Triangle::lower);
 }
 
 SparseMatrix assemble_fixed_free(const Model& model, const DofMap& map, MatrixKind kind) {

@@ -1,6 +1,7 @@
 #pragma once
 // Sparse assembly of the global matrices from element contributions (triplets summed into
-// compressed-column storage). Both triangles are stored, so products need no special views.
+// compressed-column storage). Both triangles are stored unless the lower one is asked for: the
+// time-stepping systems keep only it, which halves their memory.
 
 #include <Eigen/Sparse>
 
@@ -10,11 +11,15 @@
 namespace trestle {
 
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+// Frees A's storage now (Eigen's resize keeps it allocated).
+inline void release(SparseMatrix& A) { SparseMatrix().swap(A); }
 
 enum class MatrixKind { stiffness, mass, damping };
+enum class Triangle { both, lower };
 
-// The free-free block of K, M or C.
-SparseMatrix assemble(const Model& model, const DofMap& map, MatrixKind kind);
+// The free-free block of K, M or C (all symmetric): both triangles, or the lower one with the
+// diagonal.
+SparseMatrix assemble(const Model& model, const DofMap& map, MatrixKind kind, Triangle part = Triangle::both);
 // The fixed-rows, free-columns block of K: reactions are K_cf u_f minus loads on fixed DOFs.
 SparseMatrix assemble_fixed_free(const Model& model, const DofMap& map, MatrixKind kind);
 // Nodal loads on free DOFs.

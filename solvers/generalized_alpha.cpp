@@ -64,9 +64,13 @@ const Eigen::VectorXd& GeneralizedAlpha::step_rhs(const Eigen::VectorXd& f_next)
   v_pred_ = s.v + (dt * (1 - g)) * s.a;
   rhs_ = (1 - af) * f_next + af * s.f;
   if (am != 0) sys_.add_mass_times(s.a, -am, rhs_);
-  tmp_ = (1 - af) * v_pred_ + af * s.v;
-  tmp2_ = (1 - af) * u_pred_ + af * s.u;
-  sys_.add_damping_stiffness_times(tmp_, tmp2_, -1, rhs_);
+  if (af == 0) {  // Newmark: the balance is at the step's end
+    sys_.add_damping_stiffness_times(v_pred_, u_pred_, -1, rhs_);
+  } else {
+    tmp_ = (1 - af) * v_pred_ + af * s.v;
+    tmp2_ = (1 - af) * u_pred_ + af * s.u;
+    sys_.add_damping_stiffness_times(tmp_, tmp2_, -1, rhs_);
+  }
   return rhs_;
 }
 

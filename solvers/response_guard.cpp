@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "core/errors.hpp"
+#include "solvers/equation_subset.hpp"
 
 namespace trestle {
 
@@ -62,9 +63,10 @@ ModelError singular_effective_matrix(const DofMap& map, int column) {
                     ": the load reaches a DOF that no mass, damping or stiffness acts on; fix it or connect it");
 }
 
-ResponseGuard structure_guard(const Model& model, const DofMap& map, std::string subject) {
-  return ResponseGuard(std::move(subject), divergence_bound(model),
-                       [&map](Eigen::Index i) { return map.describe(map.free_dof(static_cast<std::size_t>(i))); });
+ResponseGuard structure_guard(const Model& model, const DofMap& map, std::string subject, const EquationSubset* eqs) {
+  return ResponseGuard(std::move(subject), divergence_bound(model), [&map, eqs](Eigen::Index i) {
+    return map.describe(map.free_dof(static_cast<std::size_t>(eqs ? eqs->full(static_cast<int>(i)) : i)));
+  });
 }
 
 }  // namespace trestle

@@ -38,7 +38,10 @@ double divergence_bound(const Model& model);
 // `column` (NotPositiveDefinite::column(), a free equation) named by node and DOF.
 ModelError singular_effective_matrix(const DofMap& map, int column);
 
-// A guard over the free DOFs of a model, entries named by node and DOF.
-ResponseGuard structure_guard(const Model& model, const DofMap& map, std::string subject = "bridge");
+// A guard over the free DOFs of a model, or over a block of them (`eqs`, which must outlive the
+// guard), entries named by node and DOF.
+class EquationSubset;
+ResponseGuard structure_guard(const Model& model, const DofMap& map, std::string subject = "bridge",
+                              const EquationSubset* eqs = nullptr);
 
 }  // namespace trestle

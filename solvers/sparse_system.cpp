@@ -1,15 +1,39 @@
 #include "solvers/sparse_system.hpp"
 
 #include <Eigen/Dense>
-#include <stdexcept>
-#include <string>
 
 namespace trestle {
 
-SparseSystem::SparseSystem(SparseMatrix K, SparseMatrix M, SparseMatrix C, RayleighDamping rayleigh)
-    : K_(std::move(K)), M_(std::move(M)), C_(std::move(C)), rayleigh_(rayleigh), has_damping_(C_.nonZeros() > 0) {}
+// Eigen 3.4's SparseMatrix has no move constructor (std::move copies it): swap instead, so
+// that a large model's matrices are never held twice.
+SparseSystem::SparseSystem(SparseMatrix&& K, SparseMatrix&& M, SparseMatrix&& C, RayleighDamping rayleigh)
+    : rayleigh_(rayleigh), has_damping_(C.nonZeros() > 0) {
+  K_.swap(K), M_.swap(M), C_.swap(C);
+}
 
 namespace {
+// y += s A x for a symmetric A stored by its lower triangle: each stored entry below the
+// diagonal acts twice, as A_ij and A_ji. The diagonal is each column's first entry (rows are
+// sorted), so the inner loop has no branch.
+void add_symmetric_times(const SparseMatrix& A, const Eigen::VectorXd& x, double s, Eigen::VectorXd& y) {
+  const int* outer = A.outerIndexPtr();
+  const int* row = A.innerIndexPtr();
+  const double* value = A.valuePtr();
+  const double* xp = x.data();
+  double* yp = y.data();
+  for (Eigen::Index j = 0; j < A.outerSize(); ++j) {
+    int p = outer[j];
+    const int end = outer[j + 1];
+    const double sxj = s * xp[j];
+    double yj = 0;
+    if (p < end && row[p] == j) yj = value[p++] * xp[j];
+    for (; p < end; ++p) {
+      yp[row[p]] += value[p] * sxj;
+      yj += value[p] * xp[row[p]];
+    }
+    yp[j] += s * yj;
+  }
+}
 double row_dot(const std::vector<int>& eq, const std::vector<double>& w, const Eigen::VectorXd& x) {
   double s = 0;
   for (std::size_t k = 0; k < eq.size(); ++k) s += w[k] * x[eq[k]];
@@ -26,66 +50,30 @@ double convective_u(const AttachedMass& m, const Eigen::VectorXd& x) {
 }  // namespace
 
 void SparseSystem::add_mass_times(const Eigen::VectorXd& x, double s, Eigen::VectorXd& y) const {
-  y.noalias() += s * (M_ * x);
+  add_symmetric_times(M_, x, s, y);
   for (const auto& m : attached_) add_shape(m, s * m.mass * row_dot(m.eq, m.shape, x), y);
 }
 
 void SparseSystem::add_damping_times(const Eigen::VectorXd& x, double s, Eigen::VectorXd& y) const {
-  if (has_damping_) y.noalias() += s * (C_ * x);
-  if (rayleigh_.alpha != 0) y.noalias() += (s * rayleigh_.alpha) * (M_ * x);
-  if (rayleigh_.beta != 0) y.noalias() += (s * rayleigh_.beta) * (K_ * x);
+  if (has_damping_) add_symmetric_times(C_, x, s, y);
+  if (rayleigh_.alpha != 0) add_symmetric_times(M_, x, s * rayleigh_.alpha, y);
+  if (rayleigh_.beta != 0) add_symmetric_times(K_, x, s * rayleigh_.beta, y);
   for (const auto& m : attached_) add_shape(m, s * m.mass * 2 * m.speed * row_dot(m.eq, m.slope, x), y);
 }
 
 void SparseSystem::add_damping_stiffness_times(const Eigen::VectorXd& v, const Eigen::VectorXd& u, double s,
                                                Eigen::VectorXd& y) const {
-  if (has_damping_) y.noalias() += s * (C_ * v);
-  if (rayleigh_.alpha != 0) y.noalias() += (s * rayleigh_.alpha) * (M_ * v);
+  if (has_damping_) add_symmetric_times(C_, v, s, y);
+  if (rayleigh_.alpha != 0) add_symmetric_times(M_, v, s * rayleigh_.alpha, y);
   work_ = u + rayleigh_.beta * v;
-  y.noalias() += s * (K_ * work_);
+  add_symmetric_times(K_, work_, s, y);
   for (const auto& m : attached_)
     add_shape(m, s * m.mass * (2 * m.speed * row_dot(m.eq, m.slope, v) + convective_u(m, u)), y);
 }
 
 void SparseSystem::add_stiffness_times(const Eigen::VectorXd& x, double s, Eigen::VectorXd& y) const {
-  y.noalias() += s * (K_ * x);
+  add_symmetric_times(K_, x, s, y);
   for (const auto& m : attached_) add_shape(m, s * m.mass * convective_u(m, x), y);
-}
-
-void SparseSystem::keep_only(const std::vector<bool>& active) {
-  at_rest_.clear();
-  for (std::size_t i = 0; i < active.size(); ++i)
-    if (!active[i]) at_rest_.push_back(static_cast<int>(i));
-  if (at_rest_.empty()) return;
-  const auto keep = [&](Eigen::Index i, Eigen::Index j, double v) {
-    if (v != 0 && active[static_cast<std::size_t>(i)] != active[static_cast<std::size_t>(j)])
-      throw std::logic_error("SparseSystem::keep_only: the dropped equations are coupled to the kept ones");
-    return active[static_cast<std::size_t>(i)] && active[static_cast<std::size_t>(j)];
-  };
-  K_.prune(keep), M_.prune(keep), C_.prune(keep);
-  has_damping_ = C_.nonZeros() > 0;
-}
-
-void SparseSystem::check_at_rest(const Eigen::VectorXd& b) const {
-  for (const int eq : at_rest_)
-    if (b[eq] != 0)
-      throw std::logic_error("SparseSystem: equation " + std::to_string(eq) +
-                             " was dropped as never loaded, but a right-hand side loads it");
-}
-
-void SparseSystem::add_unit_rest(SparseMatrix& A) const {
-  if (at_rest_.empty()) return;
-  std::vector<Eigen::Triplet<double, int>> ones;
-  for (const int eq : at_rest_) ones.emplace_back(eq, eq, 1.0);
-  SparseMatrix I(A.rows(), A.cols());
-  I.setFromTriplets(ones.begin(), ones.end());
-  A += I;
-}
-
-SparseMatrix SparseSystem::stiffness_with_unit_rest() const {
-  SparseMatrix A = K_;
-  add_unit_rest(A);
-  return A;
 }
 
 void SparseSystem::factor_effective(double cm, double cc, double ck) {
@@ -94,7 +82,6 @@ void SparseSystem::factor_effective(double cm, double cc, double ck) {
   SparseMatrix A = (ck + cc * rayleigh_.beta) * K_;
   if (cm != 0 || cc * rayleigh_.alpha != 0) A += (cm + cc * rayleigh_.alpha) * M_;
   if (cc != 0 && has_damping_) A += cc * C_;
-  add_unit_rest(A);  // keeps the dropped equations' solution at zero
   A.makeCompressed();
   factor_.factor(A);
   ++factorizations_;
@@ -127,7 +114,6 @@ void SparseSystem::update_woodbury() {
                        ck_ * (m.speed * m.speed * m.curvature[k] + m.acceleration * m.slope[k]));
     }
   }
-  for (Eigen::Index j = 0; j < r; ++j) check_at_rest(U.col(j));
   woodbury_Z_ = factor_.solve(U);
   Eigen::MatrixXd S = Eigen::MatrixXd::Identity(r, r);
   for (Eigen::Index i = 0; i < r; ++i)
@@ -138,7 +124,6 @@ void SparseSystem::update_woodbury() {
 }
 
 void SparseSystem::solve_effective(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
-  check_at_rest(b);
   factor_.solve(b, x);
   if (woodbury_Z_.size() == 0) return;
   // (A + U V')^-1 b = A^-1 b - Z (I + V' Z)^-1 V' A^-1 b, Z = A^-1 U

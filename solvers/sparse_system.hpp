@@ -1,8 +1,10 @@
 #pragma once
-// The second-order system of an assembled FE model: sparse K, M, C, with the effective matrix
-// factored by CHOLMOD. Moving masses can be attached for a step: their rank-one inertia terms
-// (with the convective ones of a moving point) enter through a Woodbury update of the same
-// factor, so the factor is never redone.
+// The second-order system of an assembled FE model: sparse symmetric K, M, C stored by their
+// lower triangles, with the effective matrix factored by CHOLMOD. The equations are whichever
+// the caller assembled: all free DOFs, or the block a load can set in motion
+// (equation_subset.hpp). Moving masses can be attached for a step: their rank-one inertia
+// terms (with the convective ones of a moving point) enter through a Woodbury update of the
+// same factor, so the factor is never redone.
 
 #include <vector>
 
@@ -16,9 +18,10 @@ namespace trestle {
 
 class SparseSystem final : public SecondOrderSystem {
  public:
-  // C holds the elements' dashpots; Rayleigh damping alpha M + beta K is kept apart so that
-  // C v + K u costs one product with K: K (u + beta v) + alpha M v + C v.
-  SparseSystem(SparseMatrix K, SparseMatrix M, SparseMatrix C, RayleighDamping rayleigh = {});
+  // K, M, C: lower triangles (assemble(..., Triangle::lower)), taken over (the arguments are
+  // left empty). C holds the elements' dashpots; Rayleigh damping alpha M + beta K is kept
+  // apart so that C v + K u costs one product with K: K (u + beta v) + alpha M v + C v.
+  SparseSystem(SparseMatrix&& K, SparseMatrix&& M, SparseMatrix&& C, RayleighDamping rayleigh = {});
 
   Eigen::Index size() const override { return K_.rows(); }
   void add_mass_times(const Eigen::VectorXd& x, double s, Eigen::VectorXd& y) const override;
@@ -29,22 +32,14 @@ class SparseSystem final : public SecondOrderSystem {
   void factor_effective(double cm, double cc, double ck) override;
   void solve_effective(const Eigen::VectorXd& b, Eigen::VectorXd& x) const override;
 
-  // Drops the equations outside `active` (mask over all equations), which must be decoupled
-  // from the active ones and stay at rest: see excited_equations(). The products and the factor
-  // then cost only the active part; a solve whose right-hand side loads a dropped equation
-  // throws std::logic_error, since that would break the assumption.
-  void keep_only(const std::vector<bool>& active);
-  // K with a unit diagonal on the dropped equations: nonsingular wherever K was, for a static
-  // solution under loads on the kept ones.
-  SparseMatrix stiffness_with_unit_rest() const;
-  Eigen::Index active_size() const { return size() - static_cast<Eigen::Index>(at_rest_.size()); }
-
-  // Point masses that move with the deck for the coming step (replaces the previous set).
+  // Point masses that move with the deck for the coming step (replaces the previous set); their
+  // rows are in this system's numbering.
   void attach_masses(const std::vector<AttachedMass>& masses);
   // How many times the effective matrix was factored (the benchmark reports it).
   int factorizations() const { return factorizations_; }
   // Memory of the effective matrix's factor (values and pattern), MiB.
   double factor_mib() const { return factor_.factor_bytes() / 1048576.0; }
+  // Lower triangles.
   const SparseMatrix& K() const { return K_; }
   const SparseMatrix& M() const { return M_; }
   const SparseMatrix& C() const { return C_; }
@@ -61,10 +56,7 @@ class SparseSystem final : public SecondOrderSystem {
   std::vector<std::vector<double>> woodbury_V_;  // their rows v_j, aligned with each mass's eq
   Eigen::MatrixXd woodbury_S_;  // (I + V' A^-1 U)^-1
   int factorizations_ = 0;
-  std::vector<int> at_rest_;  // equations dropped by keep_only()
   void update_woodbury();
-  void check_at_rest(const Eigen::VectorXd& b) const;
-  void add_unit_rest(SparseMatrix& A) const;
 };
 
 }  // namespace trestle

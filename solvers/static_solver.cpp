@@ -1,22 +1,26 @@
 #include "solvers/static_solver.hpp"
 
 #include "solvers/cholmod_factor.hpp"
+#include "solvers/equation_subset.hpp"
 
 namespace trestle {
 
-void factor_stiffness(const SparseMatrix& K, const DofMap& map, CholmodFactor& factor) {
+void factor_stiffness(const SparseMatrix& K, const DofMap& map, CholmodFactor& factor, const EquationSubset* eqs) {
   if (K.rows() == 0) throw ModelError("the model has no free DOFs");
+  auto dof = [&](Eigen::Index j) {
+    return map.describe(map.free_dof(static_cast<std::size_t>(eqs ? eqs->full(static_cast<int>(j)) : j)));
+  };
   double max_diag = 0;
   for (Eigen::Index j = 0; j < K.rows(); ++j) max_diag = std::max(max_diag, std::abs(K.coeff(j, j)));
   for (Eigen::Index j = 0; j < K.rows(); ++j)
     if (K.coeff(j, j) <= 1e-14 * max_diag)
-      throw ModelError("no stiffness at " + map.describe(map.free_dof(static_cast<std::size_t>(j))) +
+      throw ModelError("no stiffness at " + dof(j) +
                        ": no element or support acts on it; fix it or connect it");
   try {
     factor.factor(K);
   } catch (const NotPositiveDefinite& e) {
     const std::string where =
-        e.column() >= 0 ? " near " + map.describe(map.free_dof(static_cast<std::size_t>(e.column()))) : "";
+        e.column() >= 0 ? " near " + dof(e.column()) : "";
     throw ModelError(std::string("the stiffness ") + e.what() + where +
                      ": the model is a mechanism (an unsupported rigid-body motion); check supports and connectivity");
   }

@@ -20,8 +20,11 @@ StaticResult solve_static(const Model& model, const DofMap& map);
 
 // Checks that every free DOF has stiffness and that K is positive definite, and returns its
 // factor. Shared by the static and modal solvers so that both explain a mechanism the same way.
+// K may be stored by its lower triangle, and may be over a block of the equations (`eqs`).
 class CholmodFactor;
-void factor_stiffness(const SparseMatrix& K, const DofMap& map, CholmodFactor& factor);
+class EquationSubset;
+void factor_stiffness(const SparseMatrix& K, const DofMap& map, CholmodFactor& factor,
+                      const EquationSubset* eqs = nullptr);
 
 // Displacement of one DOF from a free-DOF vector (0 for fixed DOFs).
 double dof_value(const DofMap& map, const Eigen::VectorXd& free_values, std::size_t node, Dof dof);

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <memory>
 
 #include "core/assembly.hpp"
 #include "core/interrupt.hpp"
@@ -88,71 +89,106 @@ Eigen::VectorXd dense(const SparseLoad& l, Eigen::Index n) {
   return f;
 }
 
-// Initial displacement and velocity of the free DOFs.
-std::pair<Eigen::VectorXd, Eigen::VectorXd> initial_state(const Model& model, const DofMap& map,
-                                                          const TransientSettings& s, const TransientLoads& loads,
-                                                          const Eigen::VectorXd& f0) {
-  const auto n = static_cast<Eigen::Index>(map.n_free());
+// Initial displacement and velocity over the equations of `eqs`. A static start solves with
+// the stiffness over the same equations, lower triangle (made by `stiffness` only then).
+template <class Stiffness>
+std::pair<Eigen::VectorXd, Eigen::VectorXd> initial_state(const DofMap& map, const TransientSettings& s,
+                                                          const TransientLoads& loads, const Eigen::VectorXd& f0,
+                                                          const EquationSubset& eqs, Stiffness stiffness) {
+  const auto n = eqs.size();
   Eigen::VectorXd u = Eigen::VectorXd::Zero(n), v = Eigen::VectorXd::Zero(n);
   if (s.initial.kind == InitialCondition::Kind::static_equilibrium) {
     Eigen::VectorXd f = f0;
     if (!s.initial.load_case.empty()) {
       SparseLoad l;
       loads.evaluate_case(s.initial.load_case, l);
-      f = dense(l, n);
+      f.setZero();
+      eqs.scatter(l, f);
     }
     CholmodFactor factor;
-    factor_stiffness(assemble(model, map, MatrixKind::stiffness), map, factor);
+    factor_stiffness(stiffness(), map, factor, &eqs);
     u = factor.solve(f);
   }
-  for (auto [eq, value] : s.initial.displacement) u[eq] += value;
-  for (auto [eq, value] : s.initial.velocity) v[eq] += value;
+  for (auto [eq, value] : s.initial.displacement) u[eqs.local(eq)] += value;  // seeds: always kept
+  for (auto [eq, value] : s.initial.velocity) v[eqs.local(eq)] += value;
   return {u, v};
+}
+
+// The lower triangles of K, M and C over the equations the loads can set in motion. The full
+// matrices (one triangle) live only until the block is cut out of them.
+struct ExcitedBlock {
+  EquationSubset eqs;
+  SparseMatrix K, M, C;
+};
+ExcitedBlock excited_block(const Model& model, const DofMap& map, const TransientSettings& s) {
+  ExcitedBlock b;
+  SparseMatrix K = assemble(model, map, MatrixKind::stiffness, Triangle::lower);
+  SparseMatrix M = assemble(model, map, MatrixKind::mass, Triangle::lower);
+  SparseMatrix C = assemble(model, map, MatrixKind::damping, Triangle::lower);
+  b.eqs = EquationSubset(excited_by_loads(model, map, s, K, M, C));
+  // Swapped in (Eigen 3.4's assignment from a temporary copies), each full matrix freed at once.
+  for (auto [full, block] : {std::pair{&K, &b.K}, {&M, &b.M}, {&C, &b.C}}) {
+    SparseMatrix cut = b.eqs.restrict(*full);
+    block->swap(cut);
+    release(*full);
+  }
+  return b;
+}
+
+// A breakdown of the effective matrix names its DOF in the model's numbering.
+template <class Action>
+void naming_breakdowns(const DofMap& map, const EquationSubset& eqs, Action action) {
+  try {
+    action();
+  } catch (const NotPositiveDefinite& e) {
+    throw singular_effective_matrix(map, e.column() >= 0 ? eqs.full(e.column()) : -1);
+  }
 }
 
 TransientStats run_direct(const Model& model, const DofMap& map, const TransientSettings& s,
                           std::span<StepObserver* const> observers) {
-  SparseMatrix K = assemble(model, map, MatrixKind::stiffness);
-  SparseMatrix M = assemble(model, map, MatrixKind::mass);
-  SparseMatrix C = assemble(model, map, MatrixKind::damping);
+  ExcitedBlock block = excited_block(model, map, s);
+  const EquationSubset& eqs = block.eqs;
   const TransientLoads loads(model, map, s.gravity);
-  const std::vector<bool> excited = excited_by_loads(model, map, s, K, M, C);
-  SparseSystem sys(std::move(K), std::move(M), std::move(C), s.rayleigh);
-  sys.keep_only(excited);
+  SparseSystem sys(std::move(block.K), std::move(block.M), std::move(block.C), s.rayleigh);
   const auto n = sys.size();
 
   SparseLoad load;
   std::vector<AttachedMass> masses;
-  loads.evaluate(s.t0, load);
-  Eigen::VectorXd f = dense(load, n);
-  const auto [u0, v0] = initial_state(model, map, s, loads, f);
-  if (loads.has_moving_masses()) {
-    loads.attached_masses(s.t0, masses);
+  auto attach_masses = [&](double t) {
+    loads.attached_masses(t, masses);
+    for (AttachedMass& m : masses) eqs.to_local(m);
     sys.attach_masses(masses);
-  }
-  GeneralizedAlpha integrator(sys, s.dt, s.integrator);
-  integrator.initialize(s.t0, u0, v0, f);
-  StateResponse view(integrator.state());
+  };
+  loads.evaluate(s.t0, load);
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(n);
+  eqs.scatter(load, f);
+  const auto [u0, v0] = initial_state(map, s, loads, f, eqs, [&]() -> const SparseMatrix& { return sys.K(); });
+  if (loads.has_moving_masses()) attach_masses(s.t0);
+  std::unique_ptr<GeneralizedAlpha> integrator_owner;
+  naming_breakdowns(map, eqs, [&] {
+    integrator_owner = std::make_unique<GeneralizedAlpha>(sys, s.dt, s.integrator);
+    integrator_owner->initialize(s.t0, u0, v0, f);
+  });
+  GeneralizedAlpha& integrator = *integrator_owner;
+  StateResponse view(integrator.state(), eqs);
   notify(observers, view, 0, s.t0, load);
-  const ResponseGuard guard = structure_guard(model, map, "structure");
+  const ResponseGuard guard = structure_guard(model, map, "structure", &eqs);
   TransientStats stats;
 
   for (long step = 1; step <= s.n_steps; ++step) {
     const double t = s.t0 + static_cast<double>(step) * s.dt;
     loads.evaluate(t, load);
     f.setZero();
-    load.scatter(f);
-    if (loads.has_moving_masses()) {
-      loads.attached_masses(t, masses);
-      sys.attach_masses(masses);
-    }
+    eqs.scatter(load, f);
+    if (loads.has_moving_masses()) attach_masses(t);
     guard.check(integrator.solve_step(f), step);
     integrator.commit();
     notify(observers, view, step, t, load);
     if (stop_requested(stats, step, t)) break;
   }
   stats.factorizations = sys.factorizations();
-  stats.integrated_equations = sys.active_size();
+  stats.integrated_equations = sys.size();
   stats.factor_mib = sys.factor_mib();
   return stats;
 }
@@ -195,7 +231,9 @@ TransientStats run_modal(const Model& model, const DofMap& map, const TransientS
   loads.evaluate(s.t0, load);
   project();
   const Eigen::VectorXd f0 = dense(load, static_cast<Eigen::Index>(map.n_free()));
-  auto [u0, v0] = initial_state(model, map, s, loads, f0);
+  const EquationSubset all = EquationSubset::all(f0.size());
+  auto [u0, v0] = initial_state(map, s, loads, f0, all,
+                                [&] { return assemble(model, map, MatrixKind::stiffness, Triangle::lower); });
   // Modal coordinates of the initial state: q = Phi' M u (Phi is mass-normalised).
   const SparseMatrix M = assemble(model, map, MatrixKind::mass);
   Eigen::VectorXd q0 = phi.transpose() * (M * u0), dq0 = phi.transpose() * (M * v0);

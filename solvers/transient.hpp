@@ -12,6 +12,7 @@
 #include "core/dof_map.hpp"
 #include "core/model.hpp"
 #include "core/transient_loads.hpp"
+#include "solvers/equation_subset.hpp"
 #include "solvers/generalized_alpha.hpp"
 #include "solvers/rayleigh.hpp"
 
@@ -56,16 +57,22 @@ class ResponseView {
   const SparseLoad* load = nullptr;  // the loads at t (free and fixed DOFs)
 };
 
-// The view of a full state vector (direct integration, or a coupled run's bridge).
+// The view of a state over a block of the equations (direct integration, or a coupled run's
+// bridge): the dropped equations read as at rest.
 class StateResponse final : public ResponseView {
  public:
-  explicit StateResponse(const DynamicState& s) : s_(s) {}
-  double displacement(int eq) const override { return s_.u[eq]; }
-  double velocity(int eq) const override { return s_.v[eq]; }
-  double acceleration(int eq) const override { return s_.a[eq]; }
+  StateResponse(const DynamicState& s, const EquationSubset& eqs) : s_(s), eqs_(eqs) {}
+  double displacement(int eq) const override { return value(s_.u, eq); }
+  double velocity(int eq) const override { return value(s_.v, eq); }
+  double acceleration(int eq) const override { return value(s_.a, eq); }
 
  private:
+  double value(const Eigen::VectorXd& x, int eq) const {
+    const int k = eqs_.local(eq);
+    return k >= 0 ? x[k] : 0.0;
+  }
   const DynamicState& s_;
+  const EquationSubset& eqs_;
 };
 
 class StepObserver {

@@ -1,6 +1,7 @@
-// The direct method integrates only the equations the loads can set in motion. On a flat
-// grillage loaded vertically those are the out-of-plane DOFs; the result must equal a run over
-// every equation, and a load on a dropped equation must be caught, not ignored.
+// The direct method integrates only the equations the loads can set in motion, renumbered into
+// one block. On a flat grillage loaded vertically those are the out-of-plane DOFs; the result
+// must equal a run over every equation, and a load on a dropped equation must be caught, not
+// ignored.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -8,6 +9,7 @@
 
 #include "core/dof_map.hpp"
 #include "core/transient_loads.hpp"
+#include "solvers/equation_subset.hpp"
 #include "solvers/excited_equations.hpp"
 #include "solvers/generalized_alpha.hpp"
 #include "solvers/sparse_system.hpp"
@@ -44,8 +46,9 @@ struct Trace final : StepObserver {
 
 // The same run over every equation: no reduction, the loads applied step by step here.
 std::vector<double> full_run(const Model& model, const DofMap& map, const TransientSettings& s, int eq) {
-  SparseSystem sys(assemble(model, map, MatrixKind::stiffness), assemble(model, map, MatrixKind::mass),
-                   assemble(model, map, MatrixKind::damping), s.rayleigh);
+  SparseSystem sys(assemble(model, map, MatrixKind::stiffness, Triangle::lower),
+                   assemble(model, map, MatrixKind::mass, Triangle::lower),
+                   assemble(model, map, MatrixKind::damping, Triangle::lower), s.rayleigh);
   const TransientLoads loads(model, map, s.gravity);
   const auto n = sys.size();
   SparseLoad l;
@@ -118,21 +121,68 @@ TEST_CASE("a load in the plane of the grillage brings the in-plane DOFs back int
   CHECK(st.integrated_equations == static_cast<long>(map.n_free()));
 }
 
-TEST_CASE("a right-hand side on a dropped equation is an error, not a silent zero") {
+TEST_CASE("a load or a deck point on a dropped equation is an error, not a silent zero") {
   const Deck d = test::deck(plate(""));
   const DofMap map(*d.model);
-  SparseSystem sys(assemble(*d.model, map, MatrixKind::stiffness), assemble(*d.model, map, MatrixKind::mass),
-                   assemble(*d.model, map, MatrixKind::damping));
+  const SparseMatrix K = assemble(*d.model, map, MatrixKind::stiffness, Triangle::lower);
   const int uz = map.equation(d.model->node_index("@1.5,0,0"), Dof::uz);
   const int ux = map.equation(d.model->node_index("@1.5,0,0"), Dof::ux);
-  const SparseMatrix& K = sys.K();
   const SparseMatrix* matrices[] = {&K};
-  sys.keep_only(excited_equations(matrices, {uz}));
-  sys.factor_effective(1, 0, 0.25e-6);
-  Eigen::VectorXd b = Eigen::VectorXd::Zero(sys.size()), x;
-  b[uz] = 1;
-  sys.solve_effective(b, x);
-  CHECK(x[ux] == 0);
-  b[ux] = 1;
-  CHECK_THROWS_AS(sys.solve_effective(b, x), std::logic_error);
+  const EquationSubset eqs(excited_equations(matrices, {uz}));
+  REQUIRE(eqs.local(uz) >= 0);
+  CHECK(eqs.local(ux) == -1);
+  CHECK(eqs.full(eqs.local(uz)) == uz);
+  SparseLoad load;
+  load.free_eq = {uz, ux};
+  load.free_value = {1, 0};  // a zero entry on a dropped equation is harmless
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(eqs.size());
+  eqs.scatter(load, f);
+  CHECK(f[eqs.local(uz)] == 1);
+  load.free_value = {1, 1};
+  CHECK_THROWS_AS(eqs.scatter(load, f), std::logic_error);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(eqs.full_size());
+  x[ux] = 1e-3;
+  CHECK_THROWS_AS(eqs.restrict(x), std::logic_error);
+  DeckPointRows rows;
+  rows.eq = {ux, uz};
+  rows.shape = {0, 0.5}, rows.slope = {0, 0}, rows.curvature = {0, 0};
+  eqs.to_local(rows);
+  CHECK(rows.eq == std::vector<int>{eqs.local(uz)});
+  CHECK(rows.shape == std::vector<double>{0.5});
+  rows.eq = {ux}, rows.shape = {0.5}, rows.slope = {0}, rows.curvature = {0};
+  CHECK_THROWS_AS(eqs.to_local(rows), std::logic_error);
+}
+
+TEST_CASE("a block is cut out of a matrix only along a decoupling") {
+  // Equations 0-1 coupled, 2 on its own, in both storage schemes.
+  const Triangle part = GENERATE(Triangle::both, Triangle::lower);
+  std::vector<Eigen::Triplet<double, int>> t{{0, 0, 4}, {1, 1, 5}, {2, 2, 6}, {1, 0, -1}};
+  if (part == Triangle::both) t.emplace_back(0, 1, -1);
+  SparseMatrix A(3, 3);
+  A.setFromTriplets(t.begin(), t.end());
+  const SparseMatrix B = EquationSubset({true, true, false}).restrict(A);
+  CHECK(B.rows() == 2);
+  CHECK(B.coeff(1, 0) == -1);
+  CHECK(B.coeff(1, 1) == 5);
+  CHECK_THROWS_AS(EquationSubset({true, false, true}).restrict(A), std::logic_error);
+  CHECK_THROWS_AS(EquationSubset({false, true, true}).restrict(A), std::logic_error);
+}
+
+TEST_CASE("the products of a system stored by its lower triangles equal those of the full matrices") {
+  const Deck d = test::deck(plate(""));
+  const DofMap map(*d.model);
+  const RayleighDamping rayleigh{0.7, 2e-4};
+  SparseSystem sys(assemble(*d.model, map, MatrixKind::stiffness, Triangle::lower),
+                   assemble(*d.model, map, MatrixKind::mass, Triangle::lower),
+                   assemble(*d.model, map, MatrixKind::damping, Triangle::lower), rayleigh);
+  const SparseMatrix K = assemble(*d.model, map, MatrixKind::stiffness), M = assemble(*d.model, map, MatrixKind::mass);
+  const Eigen::VectorXd u = Eigen::VectorXd::Random(sys.size()), v = Eigen::VectorXd::Random(sys.size());
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(sys.size());
+  sys.add_damping_stiffness_times(v, u, -2, y);
+  const Eigen::VectorXd expected = -2 * (K * u + rayleigh.alpha * (M * v) + rayleigh.beta * (K * v));
+  CHECK((y - expected).lpNorm<Eigen::Infinity>() <= 1e-12 * expected.lpNorm<Eigen::Infinity>());
+  y.setZero();
+  sys.add_mass_times(u, 3, y);
+  const Eigen::VectorXd Mu = 3 * (M * u);
+  CHECK((y - Mu).lpNorm<Eigen::Infinity>() <= 1e-12 * Mu.lpNorm<Eigen::Infinity>());
 }

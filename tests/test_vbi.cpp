@@ -416,14 +416,22 @@ TEST_CASE("two vehicles on a grillage, opposite directions and lanes, superpose"
   const std::string kernel_west =
       "<moving_load id=\"l\" grillage=\"g\" offset=\"0.2\" speed=\"-6\" start=\"14\"><axle offset=\"-1.5\" force=\"3e4\"/><axle offset=\"1.5\" force=\"5e4\"/></moving_load>\n"
       "<moving_load id=\"r\" grillage=\"g\" offset=\"1.8\" speed=\"-6\" start=\"14\"><axle offset=\"-1.5\" force=\"3e4\"/><axle offset=\"1.5\" force=\"5e4\"/></moving_load>\n";
-  for (const auto& [vehicle, loads] : {std::pair{east, kernel_east}, std::pair{west_steady, kernel_west}}) {
-    const Result v = run(vbi_deck(deck_head + vehicle + tail));
-    const Deck k = vbi_deck(deck_head + loads + tail);
+  // The two agree to round-off. The backward vehicle's wheel positions are measured from the
+  // other end of the lane than the kernel's load positions, so each of its loads differs in the
+  // last bits; the effective matrix (CHOLMOD's condition estimate 1.3e3) amplifies that and 500
+  // steps accumulate it, to 1.0e-12 of the peak against 0.7e-12 forward: it gets 1e-11.
+  struct Case {
+    const std::string &vehicle, &loads;
+    double tolerance;
+  };
+  for (const Case& c : {Case{east, kernel_east, 1e-12}, Case{west_steady, kernel_west, 1e-11}}) {
+    const Result v = run(vbi_deck(deck_head + c.vehicle + tail));
+    const Deck k = vbi_deck(deck_head + c.loads + tail);
     const DofMap map(*k.model);
     auto recs = make_recorders(k, map, {});
     std::vector<StepObserver*> obs{recs[0].get()};
     run_transient(*k.model, map, transient_settings(k, map, {}), obs);
-    CHECK(max_abs_difference(v.mid, recs[0]->rows()) <= 1e-12 * max_abs(v.mid));
+    CHECK(max_abs_difference(v.mid, recs[0]->rows()) <= c.tolerance * max_abs(v.mid));
   }
 }
 

@@ -1,5 +1,6 @@
 #include "plugins/vbi/coupled_solver.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -45,24 +46,32 @@ CoupledRun::CoupledRun(const Model& model, const DofMap& map, const VbiProblem& 
       bridge_guard_(structure_guard(model, map)), other_loads_(model, map, CouplingSettings::gravity) {
   if (other_loads_.has_moving_masses())
     throw ModelError("moving masses of <moving_load> cannot be combined with vehicles; use a moving_mass vehicle type");
-  SparseMatrix K = assemble(model, map, MatrixKind::stiffness), M = assemble(model, map, MatrixKind::mass);
-  SparseMatrix C = assemble(model, map, MatrixKind::damping);
-  // Only the deck motion the wheels and loads can excite is integrated (excited_equations.hpp).
+  // Only the deck motion the wheels and loads can excite is integrated, as one block of
+  // equations (equation_subset.hpp); the full matrices live only until it is cut out.
+  SparseMatrix K = assemble(model, map, MatrixKind::stiffness, Triangle::lower);
+  SparseMatrix M = assemble(model, map, MatrixKind::mass, Triangle::lower);
+  SparseMatrix C = assemble(model, map, MatrixKind::damping, Triangle::lower);
   std::vector<int> seeds;
   other_loads_.add_loaded_equations(seeds);
   for (const VehiclePlacement& v : problem.vehicles)
     for (const auto& lane : v.wheel_lanes) add_lane_equations(map, *lane, seeds);
   const SparseMatrix* matrices[] = {&K, &M, &C};
-  const std::vector<bool> excited = excited_equations(matrices, seeds);
-  bridge_ = std::make_unique<SparseSystem>(std::move(K), std::move(M), std::move(C), s.rayleigh);
-  bridge_->keep_only(excited);
+  bridge_eqs_ = EquationSubset(excited_equations(matrices, seeds));
+  bridge_guard_ = structure_guard(model, map, "bridge", &bridge_eqs_);
+  {
+    SparseMatrix K_block = bridge_eqs_.restrict(K);
+    release(K);
+    SparseMatrix M_block = bridge_eqs_.restrict(M);
+    release(M);
+    bridge_ = std::make_unique<SparseSystem>(std::move(K_block), std::move(M_block), bridge_eqs_.restrict(C), s.rayleigh);
+  }
 
   try {
     bridge_int_ = std::make_unique<GeneralizedAlpha>(*bridge_, s.dt, s.integrator);
   } catch (const NotPositiveDefinite& e) {
-    throw singular_effective_matrix(map, e.column());
+    throw singular_effective_matrix(map, e.column() >= 0 ? bridge_eqs_.full(e.column()) : -1);
   }
-  const auto n = static_cast<std::size_t>(map.n_free());
+  const auto n = static_cast<std::size_t>(bridge_->size());
   influence_limit_ = std::max<std::size_t>(64, static_cast<std::size_t>(3e7) / std::max<std::size_t>(1, n));
 
   const auto& p = s.integrator;
@@ -115,6 +124,7 @@ void CoupledRun::update_kinematics(double t) {
     v.wheel_lanes[c.wheel]->locate(c.position, point);
     c.on_deck = point.on_deck();
     deck_point_rows(map_, point, c);
+    bridge_eqs_.to_local(c);
     c.obs = c.shape;
   }
 }
@@ -229,7 +239,11 @@ void CoupledRun::solve_iterative(const Eigen::VectorXd& rhs_b, const std::vector
   std::vector<double> y, P(contacts_.size()), P_new(contacts_.size()), residual(contacts_.size()),
       previous_residual(contacts_.size());
   deck_acceleration(bridge_int_->state().a, y);  // first guess: the deck as it was
-  Eigen::VectorXd a_b, f, u_prev = bridge_int_->predicted_u() + bdt2 * bridge_int_->state().a;
+  Eigen::VectorXd& a_b = work_;
+  Eigen::VectorXd &f = iterate_f_, &u = iterate_u_, &u_prev = previous_u_;
+  u_prev = bridge_int_->predicted_u() + bdt2 * bridge_int_->state().a;
+  // With no wheel on the deck the bridge does not feel the contact forces: one solve is exact.
+  const bool coupled = std::any_of(contacts_.begin(), contacts_.end(), [](const Contact& c) { return !c.eq.empty(); });
   double omega = coupling_.omega;
   report_.converged = false;
   for (int it = 1; it <= coupling_.max_iterations; ++it) {
@@ -256,19 +270,18 @@ void CoupledRun::solve_iterative(const Eigen::VectorXd& rhs_b, const std::vector
       for (std::size_t i = 0; i < contacts_[k].eq.size(); ++i) f[contacts_[k].eq[i]] -= w * contacts_[k].shape[i] * P[k];
     bridge_->solve_effective(f, a_b);
     ++stats_.bridge_solves;
-    const Eigen::VectorXd u = bridge_int_->predicted_u() + bdt2 * a_b;
+    u = bridge_int_->predicted_u() + bdt2 * a_b;
     const double scale = std::max(u.lpNorm<Eigen::Infinity>(), 1e-300);
-    report_.residual = (u - u_prev).lpNorm<Eigen::Infinity>() / scale;
+    report_.residual = coupled ? (u - u_prev).lpNorm<Eigen::Infinity>() / scale : 0.0;
     report_.iterations = it;
-    u_prev = u;
+    u_prev.swap(u);
     deck_acceleration(a_b, y);
-    if (report_.residual <= coupling_.tolerance || contacts_.empty()) {
+    if (report_.residual <= coupling_.tolerance) {
       report_.converged = true;
       break;
     }
   }
   for (std::size_t k = 0; k < contacts_.size(); ++k) contacts_[k].force = P[k];
-  work_ = a_b;
 }
 
 void CoupledRun::solve_monolithic(const Eigen::VectorXd& x0, const std::vector<double>& P_hat,
@@ -349,10 +362,10 @@ void CoupledRun::initialize() {
   Eigen::VectorXd u_b = Eigen::VectorXd::Zero(n);
   other_loads_.evaluate(settings_.t0, load_now_);
   f_other_ = Eigen::VectorXd::Zero(n);
-  load_now_.scatter(f_other_);
+  bridge_eqs_.scatter(load_now_, f_other_);
   std::vector<Eigen::VectorXd> u_v(vehicles_.size());
   CholmodFactor K;
-  if (coupling_.initial_static) factor_stiffness(bridge_->stiffness_with_unit_rest(), map_, K);
+  if (coupling_.initial_static) factor_stiffness(bridge_->K(), map_, K, &bridge_eqs_);
   // Vehicles settle on the deck (and, for a static start, the deck deflects under them, which
   // moves the wheels: a fixed point of a few rounds).
   for (int round = 0; round < 200; ++round) {
@@ -408,7 +421,8 @@ void CoupledRun::commit(long step, double t) {
   contact_load(P, f);
   for (const Contact& c : contacts_) {
     for (std::size_t i = 0; i < c.eq.size(); ++i)
-      if (c.shape[i] != 0) load_now_.free_eq.push_back(c.eq[i]), load_now_.free_value.push_back(-c.shape[i] * c.force);
+      if (c.shape[i] != 0)
+        load_now_.free_eq.push_back(bridge_eqs_.full(c.eq[i])), load_now_.free_value.push_back(-c.shape[i] * c.force);
     for (std::size_t i = 0; i < c.fixed_index.size(); ++i)
       load_now_.fixed_index.push_back(c.fixed_index[i]), load_now_.fixed_value.push_back(-c.fixed_shape[i] * c.force);
   }
@@ -440,7 +454,7 @@ CoupledStats CoupledRun::run(std::span<StepObserver* const> bridge_observers, st
   if (settings_.method != TransientMethod::direct)
     throw ModelError("vehicle-bridge coupling integrates the bridge directly: use method=\"direct\" in <transient>");
   initialize();
-  StateResponse view(bridge_int_->state());
+  StateResponse view(bridge_int_->state(), bridge_eqs_);
   auto notify = [&](long step, double t) {
     view.step = step;
     view.t = t;
@@ -459,7 +473,7 @@ CoupledStats CoupledRun::run(std::span<StepObserver* const> bridge_observers, st
     update_kinematics(t);
     other_loads_.evaluate(t, load_now_);
     f_other_.setZero();
-    load_now_.scatter(f_other_);
+    bridge_eqs_.scatter(load_now_, f_other_);
     rhs_b = bridge_int_->step_rhs(f_other_);
     for (auto& v : vehicles_) {
       if (!v->integrator) continue;

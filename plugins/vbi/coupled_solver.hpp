@@ -38,6 +38,7 @@
 namespace trestle::vbi {
 
 // One wheel of one vehicle, at the current step.
+// Its rows are in the bridge system's numbering (CoupledRun::bridge_equations()).
 struct Contact : DeckPointRows {  // shape, slope, curvature: the deck point under the wheel
   std::size_t vehicle = 0, wheel = 0;
   ContactKind kind = ContactKind::tyre;
@@ -107,7 +108,9 @@ class CoupledRun {
 
   const std::vector<Contact>& contacts() const { return contacts_; }
   const VbiProblem& problem() const { return problem_; }
+  // The bridge's state over the block of equations it integrates (bridge_equations()).
   const DynamicState& bridge_state() const { return bridge_int_->state(); }
+  const EquationSubset& bridge_equations() const { return bridge_eqs_; }
   // Vehicle v's state over its DOFs (empty for vehicles without DOFs).
   const DynamicState& vehicle_state(std::size_t v) const;
   const StepReport& report() const { return report_; }
@@ -134,6 +137,7 @@ class CoupledRun {
   const VbiProblem& problem_;
   TransientSettings settings_;
   CouplingSettings coupling_;
+  EquationSubset bridge_eqs_;
   std::unique_ptr<SparseSystem> bridge_;
   std::unique_ptr<GeneralizedAlpha> bridge_int_;
   ResponseGuard bridge_guard_;
@@ -147,6 +151,7 @@ class CoupledRun {
   std::map<int, Eigen::VectorXd> influence_;
   std::size_t influence_limit_;
   Eigen::VectorXd f_other_, f_commit_, work_;
+  Eigen::VectorXd iterate_f_, iterate_u_, previous_u_;  // solve_iterative's, kept to reuse their storage
 };
 
 }  // namespace trestle::vbi

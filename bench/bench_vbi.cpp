@@ -4,7 +4,8 @@
 //     at 20 m/s, dt = 1 ms, 2,500 steps: both couplings, and the bridge alone under the same
 //     axle loads as moving forces.
 //
-//   build/bench/bench_vbi     (run from the source root)
+//   build/bench/bench_vbi          (run from the source root)
+//   build/bench/bench_vbi --lab    the lab crossing alone, fastest of 10 runs
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -100,13 +101,17 @@ Timing run_bridge_alone(const std::string& name, const std::string& text, const 
 // This machine's timings vary by up to 2x from run to run (a shared virtual machine): each case
 // runs three times and the fastest run is reported, the usual estimate of the cost itself.
 template <class Run>
-Timing best_of_3(Run run) {
+Timing best_of(int n, Run run) {
   Timing best = run();
-  for (int k = 1; k < 3; ++k) {
+  for (int k = 1; k < n; ++k) {
     const Timing t = run();
     if (t.wall < best.wall) best = t;
   }
   return best;
+}
+template <class Run>
+Timing best_of_3(Run run) {
+  return best_of(3, run);
 }
 
 void print(const char* what, const Timing& t, long steps) {
@@ -116,14 +121,17 @@ void print(const char* what, const Timing& t, long steps) {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  const bool lab_only = argc > 1 && std::string(argv[1]) == "--lab";
+  const int lab_runs = lab_only ? 10 : 3;
   const Registries reg = registries();
   const std::string lab_path = "examples/seed-lab/lab-crossing.xml";
   std::string lab = read(lab_path), lab_mono = lab;
   replace(lab_mono, "coupling=\"iterative\"", "coupling=\"monolithic\"");
-  std::printf("Seed lab crossing (905 DOFs, 455 of them out of plane, 4,500 steps of 1 ms), fastest of 3 runs:\n");
-  print("iterative, tolerance 1e-8", best_of_3([&] { return run_vbi(lab_path, lab, reg, "@1.5,0,0"); }), 4500);
-  print("monolithic", best_of_3([&] { return run_vbi(lab_path, lab_mono, reg, "@1.5,0,0"); }), 4500);
+  std::printf("Seed lab crossing (905 DOFs, 455 of them out of plane, 4,500 steps of 1 ms), fastest of %d runs:\n", lab_runs);
+  print("iterative, tolerance 1e-8", best_of(lab_runs, [&] { return run_vbi(lab_path, lab, reg, "@1.5,0,0"); }), 4500);
+  if (!getenv("LAB_ITERATIVE_ONLY")) print("monolithic", best_of(lab_runs, [&] { return run_vbi(lab_path, lab_mono, reg, "@1.5,0,0"); }), 4500);
+  if (lab_only) return 0;
 
   // The highway case: girders of a concrete deck; the truck enters from the approach.
   const std::string head =

@@ -130,7 +130,7 @@ int main(int argc, char** argv) {
   replace(lab_mono, "coupling=\"iterative\"", "coupling=\"monolithic\"");
   std::printf("Seed lab crossing (905 DOFs, 455 of them out of plane, 4,500 steps of 1 ms), fastest of %d runs:\n", lab_runs);
   print("iterative, tolerance 1e-8", best_of(lab_runs, [&] { return run_vbi(lab_path, lab, reg, "@1.5,0,0"); }), 4500);
-  if (!getenv("LAB_ITERATIVE_ONLY")) print("monolithic", best_of(lab_runs, [&] { return run_vbi(lab_path, lab_mono, reg, "@1.5,0,0"); }), 4500);
+  print("monolithic", best_of(lab_runs, [&] { return run_vbi(lab_path, lab_mono, reg, "@1.5,0,0"); }), 4500);
   if (lab_only) return 0;
 
   // The highway case: girders of a concrete deck; the truck enters from the approach.

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <tuple>
 
 #include "core/assembly.hpp"
 #include "core/interrupt.hpp"
@@ -163,7 +164,9 @@ TransientStats run_direct(const Model& model, const DofMap& map, const Transient
   loads.evaluate(s.t0, load);
   Eigen::VectorXd f = Eigen::VectorXd::Zero(n);
   eqs.scatter(load, f);
-  const auto [u0, v0] = initial_state(map, s, loads, f, eqs, [&]() -> const SparseMatrix& { return sys.K(); });
+  // Not a structured binding: clang before 16 cannot capture one in the lambda below.
+  Eigen::VectorXd u0, v0;
+  std::tie(u0, v0) = initial_state(map, s, loads, f, eqs, [&]() -> const SparseMatrix& { return sys.K(); });
   if (loads.has_moving_masses()) attach_masses(s.t0);
   std::unique_ptr<GeneralizedAlpha> integrator_owner;
   naming_breakdowns(map, eqs, [&] {

@@ -1,6 +1,7 @@
 #include "solvers/sparse_system.hpp"
 
 #include <Eigen/Dense>
+#include <stdexcept>
 
 namespace trestle {
 
@@ -8,6 +9,11 @@ namespace trestle {
 // that a large model's matrices are never held twice.
 SparseSystem::SparseSystem(SparseMatrix&& K, SparseMatrix&& M, SparseMatrix&& C, RayleighDamping rayleigh)
     : rayleigh_(rayleigh), has_damping_(C.nonZeros() > 0) {
+  // The products read each stored entry below the diagonal twice: an upper one would be wrong.
+  for (const SparseMatrix* A : {&K, &M, &C})
+    for (Eigen::Index j = 0; j < A->outerSize(); ++j)
+      for (SparseMatrix::InnerIterator it(*A, j); it; ++it)
+        if (it.row() < j) throw std::invalid_argument("SparseSystem takes lower triangles (Triangle::lower)");
   K_.swap(K), M_.swap(M), C_.swap(C);
 }
 

@@ -183,6 +183,8 @@ TEST_CASE("the products of a system stored by its lower triangles equal those of
   CHECK((y - expected).lpNorm<Eigen::Infinity>() <= 1e-12 * expected.lpNorm<Eigen::Infinity>());
   y.setZero();
   sys.add_mass_times(u, 3, y);
+  CHECK_THROWS_AS(SparseSystem(assemble(*d.model, map, MatrixKind::stiffness), SparseMatrix(M), SparseMatrix(M)),
+                  std::invalid_argument);  // both triangles
   const Eigen::VectorXd Mu = 3 * (M * u);
   CHECK((y - Mu).lpNorm<Eigen::Infinity>() <= 1e-12 * Mu.lpNorm<Eigen::Infinity>());
 }

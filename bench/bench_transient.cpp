@@ -20,7 +20,7 @@
 #include "core/assembly.hpp"
 #include "core/dof_map.hpp"
 #include "elements/grillage.hpp"
-#include "solvers/equation_subset.hpp"
+#include "solvers/excited_equations.hpp"
 #include "solvers/sparse_system.hpp"
 #include "solvers/transient.hpp"
 
@@ -99,11 +99,8 @@ void target_case() {
   // Bare per-step work: the same matrices over the same equations (those the force can set in
   // motion), one solve and the products a step needs (M a, and C v + K u fused as
   // K (u + beta v) + alpha M v).
-  const SparseMatrix K = assemble(*model, map, MatrixKind::stiffness, Triangle::lower),
-                     M = assemble(*model, map, MatrixKind::mass, Triangle::lower);
-  const SparseMatrix C(K.rows(), K.cols());
-  const EquationSubset excited(excited_by_loads(*model, map, s, K, M, C));
-  SparseSystem sys(excited.restrict(K), excited.restrict(M), excited.restrict(C), s.rayleigh);
+  ExcitedBlock block = assemble_excited_block(*model, map, loaded_equations(*model, map, s));
+  SparseSystem sys(std::move(block.K), std::move(block.M), std::move(block.C), s.rayleigh);
   sys.factor_effective(1, 0.5 * dt, 0.25 * dt * dt);
   Eigen::VectorXd u = Eigen::VectorXd::Random(sys.size()), v = u, a = u, rhs(u.size()), x(u.size());
   auto t0 = Clock::now();

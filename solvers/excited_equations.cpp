@@ -35,4 +35,20 @@ std::vector<bool> excited_equations(std::span<const SparseMatrix* const> matrice
   return mask;
 }
 
+ExcitedBlock assemble_excited_block(const Model& model, const DofMap& map, const std::vector<int>& seeds) {
+  ExcitedBlock b;
+  SparseMatrix K = assemble(model, map, MatrixKind::stiffness, Triangle::lower);
+  SparseMatrix M = assemble(model, map, MatrixKind::mass, Triangle::lower);
+  SparseMatrix C = assemble(model, map, MatrixKind::damping, Triangle::lower);
+  const SparseMatrix* matrices[] = {&K, &M, &C};
+  b.eqs = EquationSubset(excited_equations(matrices, seeds));
+  // Swapped in (Eigen 3.4's assignment from a temporary copies), each full matrix freed at once.
+  for (auto [full, block] : {std::pair{&K, &b.K}, {&M, &b.M}, {&C, &b.C}}) {
+    SparseMatrix cut = b.eqs.restrict(*full);
+    block->swap(cut);
+    release(*full);
+  }
+  return b;
+}
+
 }  // namespace trestle

@@ -9,11 +9,22 @@
 #include <vector>
 
 #include "core/assembly.hpp"
+#include "core/dof_map.hpp"
+#include "core/model.hpp"
+#include "solvers/equation_subset.hpp"
 
 namespace trestle {
 
 // mask[eq] is true when eq shares a component with one of `seeds`. Entries that are exactly
 // zero do not couple (a frame element aligned with an axis stores them).
 std::vector<bool> excited_equations(std::span<const SparseMatrix* const> matrices, const std::vector<int>& seeds);
+
+// The lower triangles of K, M and C over the equations `seeds` can set in motion, renumbered
+// as one block. The full matrices live only until the block is cut out of each.
+struct ExcitedBlock {
+  EquationSubset eqs;
+  SparseMatrix K, M, C;
+};
+ExcitedBlock assemble_excited_block(const Model& model, const DofMap& map, const std::vector<int>& seeds);
 
 }  // namespace trestle

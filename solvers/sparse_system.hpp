@@ -39,10 +39,8 @@ class SparseSystem final : public SecondOrderSystem {
   int factorizations() const { return factorizations_; }
   // Memory of the effective matrix's factor (values and pattern), MiB.
   double factor_mib() const { return factor_.factor_bytes() / 1048576.0; }
-  // Lower triangles.
+  // K's lower triangle (for a static solution over the same equations).
   const SparseMatrix& K() const { return K_; }
-  const SparseMatrix& M() const { return M_; }
-  const SparseMatrix& C() const { return C_; }
 
  private:
   SparseMatrix K_, M_, C_;

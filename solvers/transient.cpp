@@ -19,14 +19,12 @@
 
 namespace trestle {
 
-std::vector<bool> excited_by_loads(const Model& model, const DofMap& map, const TransientSettings& s,
-                                   const SparseMatrix& K, const SparseMatrix& M, const SparseMatrix& C) {
+std::vector<int> loaded_equations(const Model& model, const DofMap& map, const TransientSettings& s) {
   std::vector<int> seeds;
   TransientLoads(model, map, s.gravity).add_loaded_equations(seeds);
   for (auto [eq, value] : s.initial.displacement) seeds.push_back(eq);
   for (auto [eq, value] : s.initial.velocity) seeds.push_back(eq);
-  const SparseMatrix* matrices[] = {&K, &M, &C};
-  return excited_equations(matrices, seeds);
+  return seeds;
 }
 
 namespace {
@@ -115,27 +113,6 @@ std::pair<Eigen::VectorXd, Eigen::VectorXd> initial_state(const DofMap& map, con
   return {u, v};
 }
 
-// The lower triangles of K, M and C over the equations the loads can set in motion. The full
-// matrices (one triangle) live only until the block is cut out of them.
-struct ExcitedBlock {
-  EquationSubset eqs;
-  SparseMatrix K, M, C;
-};
-ExcitedBlock excited_block(const Model& model, const DofMap& map, const TransientSettings& s) {
-  ExcitedBlock b;
-  SparseMatrix K = assemble(model, map, MatrixKind::stiffness, Triangle::lower);
-  SparseMatrix M = assemble(model, map, MatrixKind::mass, Triangle::lower);
-  SparseMatrix C = assemble(model, map, MatrixKind::damping, Triangle::lower);
-  b.eqs = EquationSubset(excited_by_loads(model, map, s, K, M, C));
-  // Swapped in (Eigen 3.4's assignment from a temporary copies), each full matrix freed at once.
-  for (auto [full, block] : {std::pair{&K, &b.K}, {&M, &b.M}, {&C, &b.C}}) {
-    SparseMatrix cut = b.eqs.restrict(*full);
-    block->swap(cut);
-    release(*full);
-  }
-  return b;
-}
-
 // A breakdown of the effective matrix names its DOF in the model's numbering.
 template <class Action>
 void naming_breakdowns(const DofMap& map, const EquationSubset& eqs, Action action) {
@@ -148,7 +125,7 @@ void naming_breakdowns(const DofMap& map, const EquationSubset& eqs, Action acti
 
 TransientStats run_direct(const Model& model, const DofMap& map, const TransientSettings& s,
                           std::span<StepObserver* const> observers) {
-  ExcitedBlock block = excited_block(model, map, s);
+  ExcitedBlock block = assemble_excited_block(model, map, loaded_equations(model, map, s));
   const EquationSubset& eqs = block.eqs;
   const TransientLoads loads(model, map, s.gravity);
   SparseSystem sys(std::move(block.K), std::move(block.M), std::move(block.C), s.rayleigh);

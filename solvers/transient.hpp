@@ -94,10 +94,9 @@ struct TransientStats {
   std::vector<double> modal_frequencies_hz, modal_damping_ratios;
 };
 
-// The equations that the loads and initial state of `settings` can set in motion
-// (excited_equations.hpp); the direct method integrates only these.
-std::vector<bool> excited_by_loads(const Model& model, const DofMap& map, const TransientSettings& settings,
-                                   const SparseMatrix& K, const SparseMatrix& M, const SparseMatrix& C);
+// The equations the loads and the initial state of `settings` act on: the seeds of the block
+// the direct method integrates (assemble_excited_block(), excited_equations.hpp).
+std::vector<int> loaded_equations(const Model& model, const DofMap& map, const TransientSettings& settings);
 
 // Throws SolverError naming the step, the time and the DOF (or mode) when the response becomes
 // non-finite or diverges (solvers/response_guard.hpp). Stops after the step during which an

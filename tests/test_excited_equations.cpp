@@ -169,18 +169,26 @@ TEST_CASE("a block is cut out of a matrix only along a decoupling") {
 }
 
 TEST_CASE("the products of a system stored by its lower triangles equal those of the full matrices") {
-  const Deck d = test::deck(plate(""));
+  // A dashpot between two deck nodes and one to the ground give C entries off the diagonal.
+  const Deck d = test::deck(plate("<spring id=\"d1\" n1=\"@1.5,0,0\" n2=\"@1.75,0.2,0\" dof=\"uz\" c=\"300\"/>\n"
+                                  "<spring id=\"d2\" n1=\"@1,0,0\" dof=\"uz\" k=\"1e4\" c=\"50\"/>\n"));
   const DofMap map(*d.model);
   const RayleighDamping rayleigh{0.7, 2e-4};
   SparseSystem sys(assemble(*d.model, map, MatrixKind::stiffness, Triangle::lower),
                    assemble(*d.model, map, MatrixKind::mass, Triangle::lower),
                    assemble(*d.model, map, MatrixKind::damping, Triangle::lower), rayleigh);
-  const SparseMatrix K = assemble(*d.model, map, MatrixKind::stiffness), M = assemble(*d.model, map, MatrixKind::mass);
+  const SparseMatrix K = assemble(*d.model, map, MatrixKind::stiffness), M = assemble(*d.model, map, MatrixKind::mass),
+                     C = assemble(*d.model, map, MatrixKind::damping);
+  REQUIRE(C.nonZeros() > 3);
   const Eigen::VectorXd u = Eigen::VectorXd::Random(sys.size()), v = Eigen::VectorXd::Random(sys.size());
   Eigen::VectorXd y = Eigen::VectorXd::Zero(sys.size());
   sys.add_damping_stiffness_times(v, u, -2, y);
-  const Eigen::VectorXd expected = -2 * (K * u + rayleigh.alpha * (M * v) + rayleigh.beta * (K * v));
+  const Eigen::VectorXd expected = -2 * (K * u + C * v + rayleigh.alpha * (M * v) + rayleigh.beta * (K * v));
   CHECK((y - expected).lpNorm<Eigen::Infinity>() <= 1e-12 * expected.lpNorm<Eigen::Infinity>());
+  y.setZero();
+  sys.add_damping_times(v, 1, y);
+  const Eigen::VectorXd Cv = C * v + rayleigh.alpha * (M * v) + rayleigh.beta * (K * v);
+  CHECK((y - Cv).lpNorm<Eigen::Infinity>() <= 1e-12 * Cv.lpNorm<Eigen::Infinity>());
   y.setZero();
   sys.add_mass_times(u, 3, y);
   CHECK_THROWS_AS(SparseSystem(assemble(*d.model, map, MatrixKind::stiffness), SparseMatrix(M), SparseMatrix(M)),

@@ -48,23 +48,14 @@ CoupledRun::CoupledRun(const Model& model, const DofMap& map, const VbiProblem& 
     throw ModelError("moving masses of <moving_load> cannot be combined with vehicles; use a moving_mass vehicle type");
   // Only the deck motion the wheels and loads can excite is integrated, as one block of
   // equations (equation_subset.hpp); the full matrices live only until it is cut out.
-  SparseMatrix K = assemble(model, map, MatrixKind::stiffness, Triangle::lower);
-  SparseMatrix M = assemble(model, map, MatrixKind::mass, Triangle::lower);
-  SparseMatrix C = assemble(model, map, MatrixKind::damping, Triangle::lower);
   std::vector<int> seeds;
   other_loads_.add_loaded_equations(seeds);
   for (const VehiclePlacement& v : problem.vehicles)
     for (const auto& lane : v.wheel_lanes) add_lane_equations(map, *lane, seeds);
-  const SparseMatrix* matrices[] = {&K, &M, &C};
-  bridge_eqs_ = EquationSubset(excited_equations(matrices, seeds));
+  ExcitedBlock block = assemble_excited_block(model, map, seeds);
+  bridge_eqs_ = std::move(block.eqs);
   bridge_guard_ = structure_guard(model, map, "bridge", &bridge_eqs_);
-  {
-    SparseMatrix K_block = bridge_eqs_.restrict(K);
-    release(K);
-    SparseMatrix M_block = bridge_eqs_.restrict(M);
-    release(M);
-    bridge_ = std::make_unique<SparseSystem>(std::move(K_block), std::move(M_block), bridge_eqs_.restrict(C), s.rayleigh);
-  }
+  bridge_ = std::make_unique<SparseSystem>(std::move(block.K), std::move(block.M), std::move(block.C), s.rayleigh);
 
   try {
     bridge_int_ = std::make_unique<GeneralizedAlpha>(*bridge_, s.dt, s.integrator);

@@ -39,6 +39,8 @@ class SparseSystem final : public SecondOrderSystem {
   int factorizations() const { return factorizations_; }
   // Memory of the effective matrix's factor (values and pattern), MiB.
   double factor_mib() const { return factor_.factor_bytes() / 1048576.0; }
+  // Stored entries of that factor: a solve costs about two multiply-adds for each.
+  double factor_nonzeros() const { return factor_.factor_nonzeros(); }
   // K's lower triangle (for a static solution over the same equations).
   const SparseMatrix& K() const { return K_; }
 

@@ -238,6 +238,53 @@ TEST_CASE("iterative and monolithic coupling agree on the lab crossing with a ro
   CHECK(max_abs_difference(it.vehicle, mono.vehicle) <= 1e-6 * max_abs(mono.vehicle));
 }
 
+// Iterations after a step's first bridge solve update the bridge by superposing its kept unit
+// responses; an independent check is that every committed state satisfies the bridge's own
+// equation of motion, M a + C v + K u = f, with the contact forces that acted (Newmark).
+struct BridgeBalance : VbiObserver {
+  SparseMatrix K, M, C;
+  double worst = 0;
+  long steps = 0;
+  void observe(const CoupledRun& run) override {
+    const DynamicState& s = run.bridge_state();
+    if (s.t == 0) return;
+    const Eigen::VectorXd Ma = M * s.a, Cv = C * s.v, Ku = K * s.u;
+    const double scale = std::max({Ma.lpNorm<Eigen::Infinity>(), Cv.lpNorm<Eigen::Infinity>(),
+                                   Ku.lpNorm<Eigen::Infinity>(), s.f.lpNorm<Eigen::Infinity>()});
+    if (scale > 0) worst = std::max(worst, (Ma + Cv + Ku - s.f).lpNorm<Eigen::Infinity>() / scale);
+    ++steps;
+  }
+};
+
+TEST_CASE("every iterative step leaves the bridge in balance with the contact forces that acted") {
+  std::ifstream in(test::source_path("examples/seed-lab/lab-crossing.xml"));
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  replace(text, "<road id=\"floor\" type=\"smooth\"/>", "<road id=\"floor\" type=\"iso8608\" class=\"C\" seed=\"7\"/>");
+  replace(text, "duration=\"4.5\"", "duration=\"1.5\"");
+  const Deck d = read_deck_text(test::source_path("examples/seed-lab/lab-crossing.xml"), text, registries());
+  const DofMap map(*d.model);
+  const RayleighDamping rd = resolve_rayleigh(d, map);
+  const TransientSettings settings = transient_settings(d, map, rd);
+  REQUIRE(settings.integrator.alpha_f == 0);
+  REQUIRE(settings.integrator.alpha_m == 0);
+  CoupledRun run(*d.model, map, *d.model->find_extension<VbiProblem>(), settings);
+  const EquationSubset& eqs = run.bridge_equations();
+  BridgeBalance balance;
+  balance.K = eqs.restrict(assemble(*d.model, map, MatrixKind::stiffness));
+  balance.M = eqs.restrict(assemble(*d.model, map, MatrixKind::mass));
+  balance.C = eqs.restrict(assemble(*d.model, map, MatrixKind::damping));
+  balance.C += rd.alpha * balance.M + rd.beta * balance.K;
+  std::vector<VbiObserver*> observers{&balance};
+  const CoupledStats stats = run.run({}, observers);
+  REQUIRE(stats.total_iterations > 2 * stats.steps);  // most steps iterate past their first solve
+  CHECK(balance.steps == stats.steps);
+  // Round-off in the Newmark updates of u and v grows with the steps: 4e-12 after 1.2 s, the
+  // same as with a fresh bridge solve each iteration. An error in the superposition would
+  // show at the iteration's tolerance, 1e-8.
+  INFO("worst relative imbalance " << balance.worst);
+  CHECK(balance.worst < 1e-10);
+}
+
 TEST_CASE("both couplings converge at second order in dt") {
   for (const char* coupling : {"iterative", "monolithic"}) {
     // Second order shows where the motion is smooth and every excited mode is resolved. A load

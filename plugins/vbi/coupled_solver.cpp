@@ -63,7 +63,8 @@ CoupledRun::CoupledRun(const Model& model, const DofMap& map, const VbiProblem& 
     throw singular_effective_matrix(map, e.column() >= 0 ? bridge_eqs_.full(e.column()) : -1);
   }
   const auto n = static_cast<std::size_t>(bridge_->size());
-  influence_limit_ = std::max<std::size_t>(64, static_cast<std::size_t>(3e7) / std::max<std::size_t>(1, n));
+  // The kept unit responses may take 64 MiB; past that, those no wheel used this step go.
+  influence_limit_ = std::max<std::size_t>(64, (std::size_t{64} << 20) / sizeof(double) / std::max<std::size_t>(1, n));
 
   const auto& p = s.integrator;
   const double w = 1 - p.alpha_f, cm = 1 - p.alpha_m, cc = w * p.gamma * s.dt, ck = w * p.beta * s.dt * s.dt;
@@ -166,14 +167,28 @@ void CoupledRun::contact_predictions(std::vector<double>& P_hat, std::vector<dou
 }
 
 const Eigen::VectorXd& CoupledRun::influence(int eq) {
-  auto it = influence_.find(eq);
-  if (it != influence_.end()) return it->second;
-  if (influence_.size() >= influence_limit_) influence_.clear();  // wheels have moved on
+  if (auto it = influence_.find(eq); it != influence_.end()) {
+    it->second.step = report_.step;
+    return it->second.x;
+  }
+  if (influence_.size() >= influence_limit_)  // the wheels have moved on from these
+    std::erase_if(influence_, [&](const auto& entry) { return entry.second.step < report_.step; });
   Eigen::VectorXd e = Eigen::VectorXd::Zero(bridge_->size()), x;
   e[eq] = 1;
   bridge_->solve_effective(e, x);
   ++stats_.bridge_solves;
-  return influence_.emplace(eq, std::move(x)).first->second;
+  return influence_.emplace(eq, Influence{std::move(x), report_.step}).first->second.x;
+}
+
+void CoupledRun::contact_responses() {
+  contact_response_.resize(contacts_.size());
+  for (std::size_t k = 0; k < contacts_.size(); ++k) {
+    const Contact& c = contacts_[k];
+    if (c.eq.empty()) continue;
+    Eigen::VectorXd& g = contact_response_[k];
+    g.setZero(bridge_->size());
+    for (std::size_t j = 0; j < c.eq.size(); ++j) g += c.shape[j] * influence(c.eq[j]);
+  }
 }
 
 void CoupledRun::deck_acceleration(const Eigen::VectorXd& a_b, std::vector<double>& y) const {
@@ -227,14 +242,23 @@ void CoupledRun::vehicle_forces(std::size_t v, const std::vector<double>& P_hat,
 void CoupledRun::solve_iterative(const Eigen::VectorXd& rhs_b, const std::vector<double>& P_hat,
                                  const std::vector<double>& s) {
   const double w = 1 - settings_.integrator.alpha_f, bdt2 = settings_.integrator.beta * settings_.dt * settings_.dt;
-  std::vector<double> y, P(contacts_.size()), P_new(contacts_.size()), residual(contacts_.size()),
-      previous_residual(contacts_.size());
+  std::vector<double> y, P(contacts_.size()), P_new(contacts_.size()), P_solved(contacts_.size()),
+      residual(contacts_.size()), previous_residual(contacts_.size());
   deck_acceleration(bridge_int_->state().a, y);  // first guess: the deck as it was
   Eigen::VectorXd& a_b = work_;
   Eigen::VectorXd &f = iterate_f_, &u = iterate_u_, &u_prev = previous_u_;
   u_prev = bridge_int_->predicted_u() + bdt2 * bridge_int_->state().a;
   // With no wheel on the deck the bridge does not feel the contact forces: one solve is exact.
   const bool coupled = std::any_of(contacts_.begin(), contacts_.end(), [](const Contact& c) { return !c.eq.empty(); });
+  // Later iterations change only the contact forces. The bridge is linear, so its new solution
+  // is the last one less the kept unit responses times the change: the same iterate as a fresh
+  // solve. That costs about n multiply-adds per contact DOF against about two per factor entry
+  // for a solve, and contiguous vector updates run some three times faster per entry than the
+  // indirect ones of a triangular solve (docs/performance.md): superpose when it is cheaper.
+  std::size_t contact_dofs = 0;
+  for (const Contact& c : contacts_) contact_dofs += c.eq.size();
+  const bool superpose = static_cast<double>(contact_dofs) * static_cast<double>(bridge_->size()) <=
+                         2 * bridge_->factor_nonzeros();
   double omega = coupling_.omega;
   report_.converged = false;
   for (int it = 1; it <= coupling_.max_iterations; ++it) {
@@ -256,11 +280,19 @@ void CoupledRun::solve_iterative(const Eigen::VectorXd& rhs_b, const std::vector
       for (std::size_t k = 0; k < P.size(); ++k) P[k] += omega * residual[k];
     }
     previous_residual = residual;
-    f = rhs_b;
-    for (std::size_t k = 0; k < contacts_.size(); ++k)
-      for (std::size_t i = 0; i < contacts_[k].eq.size(); ++i) f[contacts_[k].eq[i]] -= w * contacts_[k].shape[i] * P[k];
-    bridge_->solve_effective(f, a_b);
-    ++stats_.bridge_solves;
+    if (it == 1 || !superpose) {
+      f = rhs_b;
+      for (std::size_t k = 0; k < contacts_.size(); ++k)
+        for (std::size_t i = 0; i < contacts_[k].eq.size(); ++i) f[contacts_[k].eq[i]] -= w * contacts_[k].shape[i] * P[k];
+      bridge_->solve_effective(f, a_b);
+      ++stats_.bridge_solves;
+    } else {
+      if (it == 2) contact_responses();
+      for (std::size_t k = 0; k < contacts_.size(); ++k)
+        if (const double dP = P[k] - P_solved[k]; dP != 0 && !contacts_[k].eq.empty())
+          a_b -= (w * dP) * contact_response_[k];
+    }
+    P_solved = P;
     u = bridge_int_->predicted_u() + bdt2 * a_b;
     const double scale = std::max(u.lpNorm<Eigen::Infinity>(), 1e-300);
     report_.residual = coupled ? (u - u_prev).lpNorm<Eigen::Infinity>() / scale : 0.0;

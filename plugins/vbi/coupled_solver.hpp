@@ -12,13 +12,17 @@
 // mass carries P - W (its weight is balanced in the static equilibrium the DOFs start from).
 //
 // Iterative coupling (the seed's section 2.4): within a step, vehicles are solved against the
-// current guess of the deck motion, their contact forces load the bridge, the bridge is solved
-// (one pair of triangular solves with the factor made once), until the bridge displacement
-// changes by less than the tolerance. Monolithic coupling solves the same discrete equations
-// at once: the bridge's response to a unit force at each contact DOF is kept (solves made once
-// per DOF and reused while the wheels roll over it), so that a step costs one bridge solve
-// plus a small dense system in the contact forces; lift-off changes the set of equations and
-// is iterated on. At convergence the two give the same result.
+// current guess of the deck motion, their contact forces load the bridge, the bridge is solved,
+// until the bridge displacement changes by less than the tolerance. Each solve is one pair of
+// triangular solves with the factor made once. On a small bridge, the iterations after a
+// step's first one superpose kept unit responses instead, which gives the same iterates
+// (solve_iterative says when).
+//
+// Monolithic coupling solves the same discrete equations at once: one bridge solve plus a
+// small dense system in the contact forces. Both keep the bridge's response to a unit force
+// at each contact DOF (one solve per DOF, reused while the wheels roll over it). Lift-off
+// changes the set of equations and is iterated on. At convergence the two give the same
+// result.
 
 #include <map>
 #include <memory>
@@ -129,6 +133,7 @@ class CoupledRun {
                       const std::vector<double>& y, std::vector<double>& P);
   void deck_acceleration(const Eigen::VectorXd& a_b, std::vector<double>& y) const;
   const Eigen::VectorXd& influence(int eq);  // A_b^-1 e_eq, cached
+  void contact_responses();                  // contact_response_ for this step's contacts
   void contact_load(const std::vector<double>& P, Eigen::VectorXd& f) const;  // -sum N' P
   void initialize();
   void commit(long step, double t);
@@ -148,7 +153,12 @@ class CoupledRun {
   std::vector<ContactEvent> events_;
   StepReport report_;
   CoupledStats stats_;
-  std::map<int, Eigen::VectorXd> influence_;
+  struct Influence {
+    Eigen::VectorXd x;  // A_b^-1 e_eq
+    long step;          // the last step that used it
+  };
+  std::map<int, Influence> influence_;
+  std::vector<Eigen::VectorXd> contact_response_;  // A_b^-1 N_k': the bridge under a unit force at contact k
   std::size_t influence_limit_;
   Eigen::VectorXd f_other_, f_commit_, work_;
   Eigen::VectorXd iterate_f_, iterate_u_, previous_u_;  // solve_iterative's, kept to reuse their storage

@@ -319,7 +319,50 @@ TEST_CASE("both couplings converge at second order in dt") {
   }
 }
 
-TEST_CASE("a bump throws a wheel: forces never pull, lift-off and landing are reported") {
+// The energy of a one-wheel vehicle on an undamped tyre, step by step. With the trapezoidal
+// rule (Newmark 1/4, 1/2) a linear vehicle's discrete energy obeys, exactly,
+//   H(n+1) - H(n) = (P(n) + P(n+1))/2 (zc(n+1) - zc(n)) - D(n),
+//   H = v'Mv/2 + u'Kv u/2 + W uw + P^2/(2 kt),  D(n) = dt/4 (v(n) + v(n+1))' C (v(n) + v(n+1)),
+// with u measured from static equilibrium, Kv the suspension alone, W the static wheel load and
+// zc the contact point's elevation (deck plus road): the work of the contact, less what the
+// dampers take. It holds wherever the wheel is in contact, or in the air, at both ends of a
+// step; a step in which the wheel lands or leaves breaks it by the energy that the switch makes.
+struct WheelEnergy : VbiObserver {
+  double dt = 0;
+  double H0 = 0, zc0 = 0, P0 = 0;
+  Eigen::VectorXd v0;
+  bool first = true;
+  double worst_smooth = 0, largest = 0;
+  int switches = 0, switches_beyond_bound = 0;
+  void observe(const CoupledRun& run) override {
+    const VehicleModel& vm = *run.problem().vehicles[0].model;
+    const Contact& c = run.contacts()[0];
+    const DynamicState& s = run.vehicle_state(0);
+    const DynamicState& b = run.bridge_state();
+    double zc = c.road;
+    for (std::size_t i = 0; i < c.eq.size(); ++i) zc += c.shape[i] * b.u[c.eq[i]];
+    const double P = c.force;
+    const double H = 0.5 * s.v.dot(vm.M() * s.v) + 0.5 * s.u.dot(vm.K() * s.u) + c.W * s.u[c.dof] + P * P / (2 * c.kt);
+    largest = std::max(largest, std::abs(H));
+    if (!first) {
+      const Eigen::VectorXd vs = v0 + s.v;
+      const double imbalance = H - H0 - 0.5 * (P0 + P) * (zc - zc0) + dt / 4 * vs.dot(vm.C() * vs);
+      if ((P0 > 0) == (P > 0)) {
+        worst_smooth = std::max(worst_smooth, std::abs(imbalance));
+      } else {
+        // Within the step the force reached zero part-way, which the trapezoid does not see:
+        // an error of the order of the tyre's energy at the step's one loaded end.
+        ++switches;
+        const double P_end = std::max(P0, P);
+        if (std::abs(imbalance) > P_end * P_end / (2 * c.kt)) ++switches_beyond_bound;
+      }
+    }
+    first = false;
+    H0 = H, zc0 = zc, P0 = P, v0 = s.v;
+  }
+};
+
+TEST_CASE("a bump throws a wheel: forces never pull, lift-off and landing are reported, energy balances") {
   const auto dir = std::filesystem::temp_directory_path() / "trestle-vbi-bump";
   std::filesystem::create_directories(dir);
   {
@@ -338,10 +381,22 @@ TEST_CASE("a bump throws a wheel: forces never pull, lift-off and landing are re
   CHECK(lowest == 0.0);  // it did leave the deck
   CHECK(r.contacts[0].lift_offs >= 1);
   CHECK(r.contacts[0].landings >= 1);
-  // Energy sensible on landing: the vehicle's largest displacement stays of the bump's order.
-  double biggest = 0;
-  for (const auto& row : r.vehicle) biggest = std::max(biggest, std::abs(row[1]));
-  CHECK(biggest < 0.1);
+  // Energy sensible on landing: the discrete balance holds wherever the wheel stays on or off
+  // the deck, and the two switches make or take no more than one step's tyre energy.
+  const DofMap map(*d.model);
+  const TransientSettings settings = transient_settings(d, map, {});
+  REQUIRE((settings.integrator.beta == 0.25 && settings.integrator.gamma == 0.5));
+  REQUIRE((settings.integrator.alpha_f == 0 && settings.integrator.alpha_m == 0));
+  CoupledRun energy_run(*d.model, map, *d.model->find_extension<VbiProblem>(), settings);
+  WheelEnergy energy;
+  energy.dt = settings.dt;
+  std::vector<VbiObserver*> observers{&energy};
+  energy_run.run({}, observers);
+  const Contact& wheel = energy_run.contacts()[0];
+  CHECK(energy.switches == wheel.lift_offs + wheel.landings);
+  CHECK(energy.switches_beyond_bound == 0);
+  INFO("largest energy " << energy.largest << " J, worst imbalance in contact or in the air " << energy.worst_smooth << " J");
+  CHECK(energy.worst_smooth < 1e-9 * energy.largest);
   std::filesystem::remove_all(dir);
 }
 

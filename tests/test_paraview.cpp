@@ -156,6 +156,64 @@ TEST_CASE("a transient run's structure and deck surface files read back with the
     }
 }
 
+TEST_CASE("a tractor with semi-trailer is drawn as two boxes, each moving with its own body") {
+  std::ifstream in(test::source_path("examples/vehicles/five-axle-tractor-semitrailer.xml"));
+  std::string file((std::istreambuf_iterator<char>(in)), {});
+  const std::string vehicle = file.substr(file.find("<tractor_semitrailer"), file.find("</fragment>") - file.find("<tractor_semitrailer"));
+  const Deck d = read_deck_text(
+      "semi.xml",
+      "<trestle version=\"1\"><model>\n<material id=\"c\" E=\"3.45e10\" nu=\"0.2\" density=\"2500\"/>\n"
+      "<grillage id=\"g\" length=\"20\" width=\"10\" n_lines=\"5\" n_div=\"20\" thickness=\"0.8\" material=\"c\">"
+      "<support x=\"0\" type=\"pin\"/><support x=\"20\" type=\"roller\"/></grillage>\n" +
+          vehicle + "<vehicle id=\"v\" type=\"five-axle-tractor-semitrailer\" grillage=\"g\" speed=\"15\" start=\"4\"/>\n"
+          "</model><analysis><transient dt=\"0.002\" n_steps=\"100\"/><vbi/></analysis></trestle>",
+      registries());
+  const DofMap map(*d.model);
+  const TransientSettings s = transient_settings(d, map, {});
+  const std::string dir = fresh_dir("semitrailer");
+  const double exaggeration = 100;
+  vbi::VehicleSeries vehicles(dir, FrameSchedule{100}, exaggeration);
+  vbi::VbiObserver* vbi_obs[] = {&vehicles};
+  vbi::CoupledRun run(*d.model, map, *d.model->find_extension<vbi::VbiProblem>(), s);
+  run.run({}, vbi_obs);
+  vehicles.finish();
+
+  const auto frames = collection(dir + "/vehicles.pvd");
+  REQUIRE(frames.size() == 2);
+  const auto truck = read_vtp(frames[1].second);
+  // Two boxes of 6 faces and 8 corners, then ten wheel discs of 16 points.
+  REQUIRE(truck->GetNumberOfCells() == 12 + 10);
+  REQUIRE(truck->GetNumberOfPoints() == 16 + 10 * 16);
+  // The lane runs along x at y = 0 and the vehicle is straight, so a corner's x gives its place
+  // in the vehicle. Between two bottom corners, the height differs by the exaggerated motion of
+  // the box's own body: pitch from rear to front, roll from right to left.
+  const auto& vm = *d.model->find_extension<vbi::VbiProblem>()->vehicles[0].model;
+  const Eigen::VectorXd& u = run.vehicle_state(0).u;
+  const double centre_x = run.problem().vehicles[0].wheel_position(0, run.time()) - vm.spec().wheels[0].x;
+  for (int body = 0; body < 2; ++body) {
+    double rear[3], front[3], left[3];
+    truck->GetPoint(8 * body, rear);       // corner 0: rear, right, bottom
+    truck->GetPoint(8 * body + 1, front);  // corner 1: front, right, bottom
+    truck->GetPoint(8 * body + 2, left);   // corner 2: rear, left, bottom
+    const double x_rear = rear[0] - centre_x, x_front = front[0] - centre_x;
+    auto motion = [&](const double* p) { return exaggeration * vm.body_point(p[0] - centre_x, p[1], body).dot(u); };
+    INFO("body " << body << " from x = " << x_rear << " to " << x_front);
+    CHECK(std::abs(motion(front) - motion(rear)) > 1e-3);
+    CHECK_THAT(front[2] - rear[2], WithinAbs(motion(front) - motion(rear), 1e-12));
+    CHECK_THAT(left[2] - rear[2], WithinAbs(motion(left) - motion(rear), 1e-12));
+    if (body == 0) CHECK(x_front > vm.spec().wheels[0].x);       // ahead of the steer axle
+    if (body == 1) CHECK(x_front > vm.spec().trailer->hitch_x);  // over the fifth wheel
+    if (body == 1) CHECK(x_rear < vm.spec().wheels.back().x);     // behind the last axle
+  }
+  // The trailer pitches otherwise than the tractor: drawn with the tractor's motion, its box
+  // would tilt by another amount.
+  const auto tractor_like = [&](double x) { return exaggeration * vm.body_point(x, 0, 0).dot(u); };
+  double rear[3], front[3];
+  truck->GetPoint(8, rear);
+  truck->GetPoint(9, front);
+  CHECK(std::abs((front[2] - rear[2]) - (tractor_like(front[0] - centre_x) - tractor_like(rear[0] - centre_x))) > 1e-3);
+}
+
 TEST_CASE("vehicles stand on the displaced deck in the ParaView files") {
   // The lab crossing for 1.2 s; at t = 0.95 s every wheel (0.25 m either side of the centre of
   // mass, at 0.45 m) is over a node of the plate.

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numeric>
 
 #include "core/assembly.hpp"
 #include "core/interrupt.hpp"
@@ -555,11 +556,136 @@ TEST_CASE("the vehicle library's static axle loads are the stated ones") {
   CHECK_THAT(three[1], WithinRel(142.3, 2e-3));
   CHECK_THAT(three[2], WithinRel(142.3, 2e-3));
   const auto five = axle_loads("five-axle-tractor-semitrailer.xml", "five-axle-tractor-semitrailer");
-  CHECK_THAT(five[0], WithinRel(7.0 * t, 2e-3));
-  CHECK_THAT(five[1], WithinRel(11.5 * t, 2e-3));
-  // The one rigid body pitches a little under the tridem, sharing its 21.5 t unevenly by 0.2 %.
-  CHECK_THAT(five[2] + five[3] + five[4], WithinRel(21.5 * t, 2e-3));
-  for (int k = 2; k < 5; ++k) CHECK_THAT(five[static_cast<std::size_t>(k)], WithinRel(21.5 / 3 * t, 3e-3));
+  // Its springs settle both bodies level, so the tridem shares its 21.5 t equally; the inputs
+  // have 7 digits.
+  CHECK_THAT(five[0], WithinRel(7.0 * t, 1e-6));
+  CHECK_THAT(five[1], WithinRel(11.5 * t, 1e-6));
+  for (int k = 2; k < 5; ++k) CHECK_THAT(five[static_cast<std::size_t>(k)], WithinRel(21.5 / 3 * t, 1e-6));
+}
+
+namespace {
+
+// A tractor on two axles with a trailer on one: statically determinate, since the hinge passes
+// no moment. Springs scaled by `stiffer` must not change the axle loads.
+std::shared_ptr<const VehicleModel> small_semitrailer(double stiffer) {
+  auto axle = [&](double x, double ks, const char* body) {
+    return "<axle x=\"" + test::num(x) + "\" track=\"2\" ks=\"" + test::num(ks * stiffer) + "\" cs=\"3e3\" wheel_mass=\"500\" kt=\"" +
+           test::num(2e6 * stiffer) + "\" ct=\"1e3\" body=\"" + body + "\"/>";
+  };
+  const Deck d = vbi_deck("<trestle version=\"1\"><model><tractor_semitrailer id=\"ts\" body_mass=\"6000\" pitch_inertia=\"2e4\" "
+                          "roll_inertia=\"7e3\" hitch_x=\"-1.5\" trailer_mass=\"20000\" trailer_x=\"-6\" "
+                          "trailer_pitch_inertia=\"3e5\" trailer_roll_inertia=\"2e4\">" +
+                          axle(1.5, 6e5, "tractor") + axle(-2, 1.2e6, "tractor") + axle(-9, 9e5, "trailer") +
+                          "</tractor_semitrailer></model></trestle>");
+  return d.model->find_extension<VbiProblem>()->vehicle_types.at("ts");
+}
+
+}  // namespace
+
+TEST_CASE("a tractor with semi-trailer: the hinge passes no moment, so its axle loads follow from statics") {
+  const double g = 9.81, hinge = 20000 * g * (-6 - (-9)) / (-1.5 - (-9));  // the trailer on its axle and the hinge
+  const double trailer_axle = 20000 * g - hinge + 500 * g;
+  // The tractor's two axles carry its weight and the hinge's load.
+  const double rear = (6000 * g * (1.5 - 0) + hinge * (1.5 - (-1.5))) / (1.5 - (-2)) + 500 * g;
+  const double front = (6000 + 20000 + 3 * 500) * g - rear - trailer_axle;
+  for (double stiffer : {1.0, 7.0}) {
+    const auto v = small_semitrailer(stiffer);
+    REQUIRE(v->n_wheels() == 6);
+    REQUIRE(v->n_dofs() == 5 + 6);
+    INFO("springs x " << stiffer);
+    CHECK_THAT(v->static_load(0) + v->static_load(1), WithinRel(front, 1e-12));
+    CHECK_THAT(v->static_load(2) + v->static_load(3), WithinRel(rear, 1e-12));
+    CHECK_THAT(v->static_load(4) + v->static_load(5), WithinRel(trailer_axle, 1e-12));
+    CHECK_THAT(v->total_mass(), WithinRel(27500, 1e-15));
+  }
+}
+
+TEST_CASE("a tractor with semi-trailer is two free bodies joined by an infinitely stiff vertical spring") {
+  // The same vehicle built another way: both bodies with bounce, pitch and roll about their own
+  // centres of mass, wheels on their own bodies, and a spring kh between the tractor's hitch
+  // point and the trailer's kingpin. As kh grows its frequencies (tyres on a rigid road) tend
+  // to those of the hinged model.
+  const auto hinged = small_semitrailer(1.0);
+  const VehicleSpec& s = hinged->spec();
+  const TrailerSpec& t = *s.trailer;
+  const Eigen::Index n = 6 + 6;  // z1 th1 ph1 z2 th2 ph2, six wheels
+  auto point = [&](int body, double x, double y) {  // x from the tractor's centre of mass
+    Eigen::VectorXd r = Eigen::VectorXd::Zero(n);
+    const double local = body == 0 ? x : x - t.x;
+    r[3 * body] = 1, r[3 * body + 1] = -local, r[3 * body + 2] = y;
+    return r;
+  };
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n, n), K = M;
+  M.diagonal().head(6) << s.body_mass, s.pitch_inertia, s.roll_inertia, t.mass, t.pitch_inertia, t.roll_inertia;
+  for (std::size_t k = 0; k < s.wheels.size(); ++k) {
+    const WheelSpec& w = s.wheels[k];
+    const auto dof = static_cast<Eigen::Index>(6 + k);
+    M(dof, dof) = w.mass;
+    Eigen::VectorXd d = point(w.body, w.x, w.y);
+    d[dof] -= 1;
+    K += w.suspension_k * d * d.transpose();
+    K(dof, dof) += w.tyre_k;
+  }
+  const Eigen::VectorXd hitch = point(0, t.hitch_x, 0) - point(1, t.hitch_x, 0);
+  Eigen::MatrixXd Kh = hinged->K();
+  for (std::size_t k = 0; k < s.wheels.size(); ++k) Kh(hinged->wheel_dof(k), hinged->wheel_dof(k)) += s.wheels[k].tyre_k;
+  const Eigen::VectorXd expected = Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd>(Kh, hinged->M()).eigenvalues();
+  REQUIRE(expected.size() == 11);
+  std::vector<double> errors;
+  for (double kh : {1e9, 1e10, 1e11}) {
+    const Eigen::MatrixXd Kp = K + kh * hitch * hitch.transpose();
+    const Eigen::VectorXd penalty = Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd>(Kp, M).eigenvalues();
+    // The penalty model has one more mode: the two bodies bouncing against the stiff spring.
+    errors.push_back(((penalty.head(11) - expected).array() / expected.array()).abs().maxCoeff());
+  }
+  INFO("relative errors of the squared frequencies " << errors[0] << " " << errors[1] << " " << errors[2]);
+  CHECK(errors[1] < errors[0] / 5);
+  CHECK(errors[2] < errors[1] / 5);
+  CHECK(errors[2] < 1e-5);
+}
+
+TEST_CASE("the library's tractor with semi-trailer parked on a grillage starts in equilibrium with the deck") {
+  std::ifstream in(test::source_path("examples/vehicles/five-axle-tractor-semitrailer.xml"));
+  std::string file((std::istreambuf_iterator<char>(in)), {});
+  const std::string vehicle = file.substr(file.find("<tractor_semitrailer"), file.find("</fragment>") - file.find("<tractor_semitrailer"));
+  const Deck d = vbi_deck(
+      "<trestle version=\"1\"><model>\n<material id=\"c\" E=\"3.45e10\" nu=\"0.2\" density=\"2500\"/>\n"
+      "<grillage id=\"g\" length=\"20\" width=\"10\" n_lines=\"5\" n_div=\"40\" thickness=\"0.8\" material=\"c\">"
+      "<support x=\"0\" type=\"pin\"/><support x=\"20\" type=\"roller\"/></grillage>\n" +
+      vehicle + "<vehicle id=\"v\" type=\"five-axle-tractor-semitrailer\" grillage=\"g\" offset=\"-1.5\" speed=\"0\" start=\"14\"/>\n"
+      "</model><analysis><transient dt=\"0.002\" n_steps=\"200\"/><vbi initial=\"static\"/></analysis>"
+      "<recorders><node_history name=\"mid\" node=\"@10,-2.5,0\" dofs=\"uz\"/></recorders></trestle>");
+  const Result r = run(d);
+  // Five axles on two bodies are statically indeterminate: on the deflected deck they share
+  // the weight otherwise than on a rigid road, but the vehicle and deck start in equilibrium
+  // together, so nothing moves.
+  REQUIRE(r.contacts.size() == 10);
+  double weight = 0;
+  for (const Contact& c : r.contacts) weight += c.W;
+  CHECK_THAT(weight, WithinRel(40000 * 9.81, 1e-6));
+  const std::vector<double>& first = r.forces.front();
+  CHECK_THAT(std::accumulate(first.begin() + 1, first.end(), 0.0), WithinRel(weight, 1e-12));
+  for (const auto& row : r.forces)
+    for (std::size_t k = 1; k < row.size(); ++k) CHECK_THAT(row[k], WithinRel(first[k], 1e-9));
+  CHECK(r.mid.front()[1] < 0);
+  for (const auto& row : r.mid) CHECK_THAT(row[1], WithinRel(r.mid.front()[1], 1e-9));
+}
+
+TEST_CASE("tractor_semitrailer errors name the place") {
+  const std::string head = "<trestle version=\"1\"><model><tractor_semitrailer id=\"ts\" body_mass=\"6000\" pitch_inertia=\"2e4\" "
+                           "roll_inertia=\"7e3\" hitch_x=\"-1.5\" trailer_mass=\"20000\" trailer_pitch_inertia=\"3e5\" "
+                           "trailer_roll_inertia=\"2e4\" ";
+  const std::string axles = "<axle x=\"1.5\" track=\"2\" ks=\"6e5\" wheel_mass=\"500\" kt=\"2e6\"/>"
+                            "<axle x=\"-2\" track=\"2\" ks=\"6e5\" wheel_mass=\"500\" kt=\"2e6\"/>";
+  const std::string tail = "</tractor_semitrailer></model></trestle>";
+  CHECK_THROWS_WITH(vbi_deck(head + "trailer_x=\"-1\">" + axles + "<axle x=\"-9\" track=\"2\" ks=\"6e5\" wheel_mass=\"500\" kt=\"2e6\" body=\"trailer\"/>" + tail),
+                    Contains("vbi.xml:1:") && Contains("trailer_x = -1 m must lie behind hitch_x = -1.5 m"));
+  CHECK_THROWS_WITH(vbi_deck(head + "trailer_x=\"-6\">" + axles + "<axle x=\"-1\" track=\"2\" ks=\"6e5\" wheel_mass=\"500\" kt=\"2e6\" body=\"trailer\"/>" + tail),
+                    Contains("vbi.xml:1:") && Contains("a trailer axle must lie behind hitch_x = -1.5 m"));
+  CHECK_THROWS_WITH(vbi_deck(head + "trailer_x=\"-6\">" + axles + tail),
+                    Contains("vbi.xml:1:") && Contains("needs axles on both the tractor and the trailer"));
+  CHECK_THROWS_WITH(vbi_deck(head + "trailer_x=\"-6\">" + axles + "<axle x=\"-9\" ks=\"6e5\" wheel_mass=\"500\" kt=\"2e6\" body=\"trailer\"/>" + tail),
+                    Contains("vbi.xml:1:") && Contains("free to pitch or roll"));
 }
 
 TEST_CASE("a time step too long for the wheel hop is reported once per vehicle, with a shorter one") {

@@ -1,5 +1,6 @@
 // Deck items of the vehicle-bridge plugin: vehicle templates (the contents of vehicle files),
 // vehicles placed on lanes, road profiles, and the <vbi> coupling settings.
+#include <cstdio>
 #include <filesystem>
 
 #include "core/input_limits.hpp"
@@ -76,11 +77,14 @@ void build_quarter_car(const ItemInput& in, Model& model) {
   add_vehicle_type(in, model, std::move(v));
 }
 
-std::shared_ptr<Schema> axle_schema(bool track) {
+std::shared_ptr<Schema> axle_schema(bool track, bool on_trailer = false) {
   auto s = std::make_shared<Schema>("axle", track ? "An axle: one wheel (track 0) or two at +-track/2; its springs, dashpots and wheel mass are the axle's totals, shared equally by its wheels."
                                                   : "An axle (one wheel on the vehicle's centre line).");
   add_wheel_params(*s, false);
   if (track) s->add(ParamSpec::real("track", "m", "Distance between the axle's two wheels; 0: one wheel.").defaults_to("0").non_negative());
+  if (on_trailer)
+    s->add(ParamSpec::choice("body", {"tractor", "trailer"}, "The body the axle's suspension carries (x is still from the tractor's centre of mass).")
+               .defaults_to("tractor"));
   return s;
 }
 
@@ -125,20 +129,68 @@ Schema truck_schema() {
   return s;
 }
 
-void build_truck(const ItemInput& in, Model& model) {
-  VehicleSpec v = body_spec(in, "truck", true, true);
+// The wheels of <axle> children with a track: one on the centre line, or two sharing the axle.
+void add_axles(const ItemInput& in, VehicleSpec& v) {
   for (const ItemInput* a : in.children_named("axle")) {
+    const int body = a->params.has("body") && a->params.text("body") == "trailer" ? 1 : 0;
     const double track = a->params.real("track");
     if (track == 0) {
       v.wheels.push_back(wheel_from(a->params));
+      v.wheels.back().body = body;
       continue;
     }
     for (double side : {0.5, -0.5}) {
       WheelSpec w = wheel_from(a->params, 0.5);
       w.y = side * track;
+      w.body = body;
       v.wheels.push_back(w);
     }
   }
+}
+
+void build_truck(const ItemInput& in, Model& model) {
+  VehicleSpec v = body_spec(in, "truck", true, true);
+  add_axles(in, v);
+  add_vehicle_type(in, model, std::move(v));
+}
+
+std::string metres(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g m", x);
+  return text;
+}
+
+Schema tractor_semitrailer_schema() {
+  Schema s("tractor_semitrailer",
+           "Vehicle type: a tractor and a semi-trailer, two bodies with bounce, pitch and roll hinged at the fifth wheel "
+           "(vertical force passes, rotations are free); every x is from the tractor's centre of mass, the vehicle straight.");
+  add_body_params(s, true, true);
+  s.add(ParamSpec::real("hitch_x", "m", "Fifth wheel (kingpin) on the centre line, ahead of the tractor's centre of mass (negative: behind)."));
+  s.add(ParamSpec::real("trailer_mass", "kg", "Sprung mass of the trailer (load included).").positive());
+  s.add(ParamSpec::real("trailer_x", "m", "The trailer's centre of mass, behind the hitch."));
+  s.add(ParamSpec::real("trailer_pitch_inertia", "kg*m^2", "Trailer inertia about the transverse axis, at its centre of mass.").positive());
+  s.add(ParamSpec::real("trailer_roll_inertia", "kg*m^2", "Trailer inertia about the longitudinal axis.").positive());
+  s.children.push_back({"axle", axle_schema(true, true), 2, -1});
+  return s;
+}
+
+void build_tractor_semitrailer(const ItemInput& in, Model& model) {
+  const auto& p = in.params;
+  VehicleSpec v = body_spec(in, "tractor_semitrailer", true, true);
+  TrailerSpec t;
+  t.mass = p.real("trailer_mass");
+  t.x = p.real("trailer_x");
+  t.hitch_x = p.real("hitch_x");
+  t.pitch_inertia = p.real("trailer_pitch_inertia");
+  t.roll_inertia = p.real("trailer_roll_inertia");
+  if (!(t.x < t.hitch_x))
+    throw InputError(p.where("trailer_x"), "trailer_x = " + metres(t.x) + " must lie behind hitch_x = " + metres(t.hitch_x) +
+                                               " (the trailer hangs on its hitch)");
+  for (const ItemInput* a : in.children_named("axle"))
+    if (a->params.has("body") && a->params.text("body") == "trailer" && !(a->params.real("x") < t.hitch_x))
+      throw InputError(a->params.where("x"), "a trailer axle must lie behind hitch_x = " + metres(t.hitch_x));
+  v.trailer = t;
+  add_axles(in, v);
   add_vehicle_type(in, model, std::move(v));
 }
 
@@ -237,7 +289,7 @@ void build_road(const ItemInput& in, Model& model) {
 std::shared_ptr<Schema> sensor_schema() {
   auto s = std::make_shared<Schema>("sensor", "A point on the vehicle body whose vertical acceleration is recorded.");
   s->add(ParamSpec::text("name", "Name of the channel."));
-  s->add(ParamSpec::real("x", "m", "Ahead of the centre of mass.").defaults_to("0"));
+  s->add(ParamSpec::real("x", "m", "Ahead of the centre of mass (a tractor's; behind its hitch, the point is on the trailer).").defaults_to("0"));
   s->add(ParamSpec::real("y", "m", "Left of the centre of mass.").defaults_to("0"));
   return s;
 }
@@ -245,7 +297,7 @@ std::shared_ptr<Schema> sensor_schema() {
 Schema vehicle_schema() {
   Schema s("vehicle", "A vehicle of a given type travelling along a lane: a beam line (from, to) or a grillage lane (grillage, offset).");
   s.add(ParamSpec::text("id", "Name of this vehicle."));
-  s.add(ParamSpec::text("type", "The vehicle type (a quarter_car, half_car, full_car, truck, moving_force or moving_mass id)."));
+  s.add(ParamSpec::text("type", "The vehicle type (a quarter_car, half_car, full_car, truck, tractor_semitrailer, moving_force or moving_mass id)."));
   s.add(ParamSpec::reference("from", ParamType::node_ref, "Beam line: the node where the lane starts.").optional());
   s.add(ParamSpec::reference("to", ParamType::node_ref, "Beam line: the node where the lane ends.").optional());
   s.add(ParamSpec::text("grillage", "Grillage lane: the grillage's id.").optional());
@@ -371,6 +423,7 @@ void register_vbi(Registries& r, const std::string& origin) {
   r.model_items.add("half_car", {half_car_schema(), build_half_car}, origin);
   r.model_items.add("full_car", {full_car_schema(), build_full_car}, origin);
   r.model_items.add("truck", {truck_schema(), build_truck}, origin);
+  r.model_items.add("tractor_semitrailer", {tractor_semitrailer_schema(), build_tractor_semitrailer}, origin);
   r.model_items.add("moving_force", {moving_force_schema(), [](const ItemInput& in, Model& m) {
                       build_point_vehicle(in, m, ContactKind::force);
                     }}, origin);

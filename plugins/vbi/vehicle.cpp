@@ -4,6 +4,24 @@
 
 namespace trestle::vbi {
 
+namespace {
+
+// A trailer hangs on its hitch and stands on axles of its own, all behind the hitch.
+void check_trailer(const VehicleSpec& s) {
+  const TrailerSpec& t = *s.trailer;
+  const auto fail = [&](const std::string& what) { throw std::invalid_argument("vehicle '" + s.id + "': " + what); };
+  if (!(t.mass > 0 && t.pitch_inertia > 0 && t.roll_inertia > 0)) fail("the trailer needs a positive mass and inertias");
+  if (!(t.x < t.hitch_x)) fail("the trailer's centre of mass must lie behind its hitch (trailer_x < hitch_x)");
+  int tractor = 0, trailer = 0;
+  for (const WheelSpec& w : s.wheels) {
+    if (w.body == 1 && !(w.x < t.hitch_x)) fail("a trailer axle is not behind the hitch");
+    ++(w.body == 1 ? trailer : tractor);
+  }
+  if (tractor == 0 || trailer == 0) fail("a tractor with semi-trailer needs axles on both the tractor and the trailer");
+}
+
+}  // namespace
+
 VehicleModel::VehicleModel(VehicleSpec spec, double g) : spec_(std::move(spec)) {
   const auto& s = spec_;
   const std::size_t nw = s.wheels.size();
@@ -32,6 +50,14 @@ VehicleModel::VehicleModel(VehicleSpec spec, double g) : spec_(std::move(spec)) 
     roll_dof_ = n++;
     dof_names_.push_back("roll");
   }
+  if (s.trailer) {
+    if (!s.pitch || !s.roll) throw std::invalid_argument("vehicle '" + s.id + "': a trailer needs a tractor with pitch and roll");
+    check_trailer(s);
+    trailer_pitch_dof_ = n++;
+    dof_names_.push_back("trailer_pitch");
+    trailer_roll_dof_ = n++;
+    dof_names_.push_back("trailer_roll");
+  }
   for (std::size_t k = 0; k < nw; ++k) {
     wheel_dof_[k] = n++;
     dof_names_.push_back("wheel" + std::to_string(k + 1));
@@ -42,11 +68,18 @@ VehicleModel::VehicleModel(VehicleSpec spec, double g) : spec_(std::move(spec)) 
   M_(0, 0) = s.body_mass;
   if (pitch_dof_ >= 0) M_(pitch_dof_, pitch_dof_) = s.pitch_inertia;
   if (roll_dof_ >= 0) M_(roll_dof_, roll_dof_) = s.roll_inertia;
+  Eigen::VectorXd trailer_cg;  // the trailer's centre of mass moves by trailer_cg' q
+  if (s.trailer) {
+    trailer_cg = body_point(s.trailer->x, 0, 1).transpose();
+    M_ += s.trailer->mass * trailer_cg * trailer_cg.transpose();
+    M_(trailer_pitch_dof_, trailer_pitch_dof_) += s.trailer->pitch_inertia;
+    M_(trailer_roll_dof_, trailer_roll_dof_) += s.trailer->roll_inertia;
+  }
   for (std::size_t k = 0; k < nw; ++k) {
     const WheelSpec& w = s.wheels[k];
     M_(wheel_dof_[k], wheel_dof_[k]) = w.mass;
     // Suspension stretch = body point motion - wheel motion.
-    Eigen::VectorXd d = body_point(w.x, w.y).transpose();
+    Eigen::VectorXd d = body_point(w.x, w.y, w.body).transpose();
     d[wheel_dof_[k]] -= 1;
     K_ += w.suspension_k * d * d.transpose();
     C_ += w.suspension_c * d * d.transpose();
@@ -57,22 +90,39 @@ VehicleModel::VehicleModel(VehicleSpec spec, double g) : spec_(std::move(spec)) 
   for (std::size_t k = 0; k < nw; ++k) K_tyres(wheel_dof_[k], wheel_dof_[k]) += s.wheels[k].tyre_k;
   Eigen::VectorXd weight = Eigen::VectorXd::Zero(n);
   weight[0] = -s.body_mass * g;
+  if (s.trailer) weight -= s.trailer->mass * g * trailer_cg;
   for (std::size_t k = 0; k < nw; ++k) weight[wheel_dof_[k]] = -s.wheels[k].mass * g;
-  const Eigen::VectorXd u = K_tyres.ldlt().solve(weight);
+  const Eigen::LLT<Eigen::MatrixXd> llt(K_tyres);
+  if (llt.info() != Eigen::Success || llt.rcond() < 1e-12)
+    throw std::invalid_argument("vehicle '" + s.id + "': its springs leave a body free to " +
+                                (s.roll ? "pitch or roll (give an axle a track, or spread the axles)" : "pitch (spread the axles)"));
+  const Eigen::VectorXd u = llt.solve(weight);
   for (std::size_t k = 0; k < nw; ++k) static_load_[k] = -s.wheels[k].tyre_k * u[wheel_dof_[k]];
 }
 
 double VehicleModel::total_mass() const {
   if (spec_.contact == ContactKind::force) return 0;
   double m = spec_.contact == ContactKind::tyre ? spec_.body_mass : 0.0;
+  if (spec_.trailer) m += spec_.trailer->mass;
   for (const auto& w : spec_.wheels) m += w.mass;
   return m;
 }
 
 Eigen::RowVectorXd VehicleModel::body_point(double x, double y) const {
+  return body_point(x, y, spec_.trailer && x < spec_.trailer->hitch_x ? 1 : 0);
+}
+
+Eigen::RowVectorXd VehicleModel::body_point(double x, double y, int body) const {
   Eigen::RowVectorXd r = Eigen::RowVectorXd::Zero(M_.rows());
   if (M_.rows() == 0) return r;
   r[0] = 1;
+  if (body == 1 && spec_.trailer) {  // through the hitch: z - h theta, then the trailer's own rotations
+    const double h = spec_.trailer->hitch_x;
+    r[pitch_dof_] = -h;
+    r[trailer_pitch_dof_] = -(x - h);
+    r[trailer_roll_dof_] = y;
+    return r;
+  }
   if (pitch_dof_ >= 0) r[pitch_dof_] = -x;
   if (roll_dof_ >= 0) r[roll_dof_] = y;
   return r;

@@ -6,10 +6,18 @@
 // A body point at (x, y) (x forward, y to the left, from the body's centre of mass) moves by
 // z - x theta + y phi. DOFs are measured from the static equilibrium on a flat rigid road, so
 // gravity does not appear in the equations of motion; it sets the static wheel loads.
+//
+// A tractor with semi-trailer adds a second body, the trailer, with its own pitch theta2 and
+// roll phi2, hinged to the tractor at the fifth wheel (x = h on the centre line): the hinge
+// carries vertical force and leaves both rotations free. The trailer's vertical motion follows
+// from the hinge, so a trailer point at (x, y), x < h, moves by
+//   z - h theta - (x - h) theta2 + y phi2
+// (x still measured from the tractor's centre of mass, the vehicle straight).
 // A moving force has no DOFs (its wheels press with constant loads); a moving mass rides on
 // the deck without a tyre (rigid contact).
 
 #include <Eigen/Dense>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +37,16 @@ struct WheelSpec {
   double tyre_k = 0;              // N/m
   double tyre_c = 0;              // N*s/m
   double force = 0;               // moving force: the downward force, N
+  int body = 0;                   // 0: the (tractor's) body; 1: the trailer
+};
+
+// The semi-trailer of a tractor, in the tractor's frame (x from its centre of mass, forward).
+struct TrailerSpec {
+  double mass = 0;                // sprung mass, kg
+  double pitch_inertia = 0;       // kg*m^2 about y, at its centre of mass
+  double roll_inertia = 0;        // kg*m^2 about x
+  double x = 0;                   // its centre of mass, m (behind the hitch)
+  double hitch_x = 0;             // the fifth wheel (kingpin), m
 };
 
 struct VehicleSpec {
@@ -40,6 +58,7 @@ struct VehicleSpec {
   bool pitch = false, roll = false;
   ContactKind contact = ContactKind::tyre;
   std::vector<WheelSpec> wheels;
+  std::optional<TrailerSpec> trailer;  // tractor_semitrailer (needs pitch and roll)
 };
 
 class VehicleModel {
@@ -62,8 +81,10 @@ class VehicleModel {
   double total_mass() const;
   // Names of the DOFs ("bounce", "pitch", "roll", "wheel1", ...).
   const std::vector<std::string>& dof_names() const { return dof_names_; }
-  // Row that gives the vertical motion of body point (x, y) from the DOFs.
+  // Row that gives the vertical motion of body point (x, y) from the DOFs: on the trailer
+  // behind its hitch, on the (tractor's) body elsewhere.
   Eigen::RowVectorXd body_point(double x, double y) const;
+  Eigen::RowVectorXd body_point(double x, double y, int body) const;
   // Static displacement of the DOFs when the tyres stand on road elevations z_road (one per
   // wheel), the vehicle's own weight being already balanced at z_road = 0.
   Eigen::VectorXd settle(const Eigen::VectorXd& z_road) const;
@@ -74,7 +95,7 @@ class VehicleModel {
   std::vector<int> wheel_dof_;
   std::vector<double> static_load_;
   std::vector<std::string> dof_names_;
-  int pitch_dof_ = -1, roll_dof_ = -1;
+  int pitch_dof_ = -1, roll_dof_ = -1, trailer_pitch_dof_ = -1, trailer_roll_dof_ = -1;
 };
 
 }  // namespace trestle::vbi

@@ -109,19 +109,33 @@ void VehicleSeries::observe(const CoupledRun& run) {
     mean_deflection /= static_cast<double>(std::max<std::size_t>(1, vm.n_wheels()));
     mean_road /= static_cast<double>(std::max<std::size_t>(1, vm.n_wheels()));
 
-    // Body: a box whose corners move with bounce, pitch and roll (exaggerated).
-    const vtkIdType base = f.points->GetNumberOfPoints();
-    for (int corner = 0; corner < 8; ++corner) {
-      const double x = (corner & 1) ? e.x1 + overhang : e.x0 - overhang;
-      const double y = (corner & 2) ? half_width : -half_width;
-      const double h = (corner & 4) ? top : bottom;
-      const double dz = vm.n_dofs() > 0 ? exaggeration_ * vm.body_point(x, y).dot(uv) : mean_deflection + mean_road;
-      const Eigen::Vector2d xy = centre + x * fwd + y * left;
-      f.point(xy[0], xy[1], z_ref + h + dz, mean_deflection);
+    // Body: a box from x0 to x1 whose corners move with the body's bounce, pitch and roll
+    // (exaggerated); a tractor and its trailer are a box each.
+    auto box = [&](double x0, double x1, int body) {
+      const vtkIdType base = f.points->GetNumberOfPoints();
+      for (int corner = 0; corner < 8; ++corner) {
+        const double x = (corner & 1) ? x1 : x0;
+        const double y = (corner & 2) ? half_width : -half_width;
+        const double h = (corner & 4) ? top : bottom;
+        const double dz = vm.n_dofs() > 0 ? exaggeration_ * vm.body_point(x, y, body).dot(uv) : mean_deflection + mean_road;
+        const Eigen::Vector2d xy = centre + x * fwd + y * left;
+        f.point(xy[0], xy[1], z_ref + h + dz, mean_deflection);
+      }
+      const int faces[6][4] = {{0, 1, 3, 2}, {4, 6, 7, 5}, {0, 4, 5, 1}, {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 5, 7, 3}};
+      for (const auto& face : faces)
+        f.cell({base + face[0], base + face[1], base + face[2], base + face[3]}, 0, static_cast<int>(v), -1, 0.0, -1);
+    };
+    if (const auto& trailer = vm.spec().trailer) {
+      double tractor_rear = trailer->hitch_x, trailer_rear = trailer->hitch_x;
+      for (const WheelSpec& w : vm.spec().wheels) {
+        double& rear = w.body == 0 ? tractor_rear : trailer_rear;
+        rear = std::min(rear, w.x);
+      }
+      box(tractor_rear - 0.5 * overhang, e.x1 + overhang, 0);
+      box(trailer_rear - overhang, trailer->hitch_x + overhang, 1);
+    } else {
+      box(e.x0 - overhang, e.x1 + overhang, 0);
     }
-    const int faces[6][4] = {{0, 1, 3, 2}, {4, 6, 7, 5}, {0, 4, 5, 1}, {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 5, 7, 3}};
-    for (const auto& face : faces)
-      f.cell({base + face[0], base + face[1], base + face[2], base + face[3]}, 0, static_cast<int>(v), -1, 0.0, -1);
 
     // Wheels: discs in the vertical plane of travel, standing on the deck unless lifted off.
     for (std::size_t k = 0; k < vm.n_wheels(); ++k) {

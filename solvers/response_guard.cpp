@@ -23,7 +23,10 @@ Eigen::Index first_bad(const Eigen::VectorXd& v, double bound) {
 }  // namespace
 
 void ResponseGuard::check(const DynamicState& s, long step) const {
-  // The cheap test first: a finite, bounded state passes with two reductions.
+  // The cheap test first, run every step: four vectorised reductions. A sum is finite unless
+  // an entry is not (or the sum overflows, which the exact test below then clears).
+  if (std::isfinite(s.u.sum() + s.v.sum() + s.a.sum()) && (s.u.size() == 0 || s.u.lpNorm<Eigen::Infinity>() <= bound_))
+    return;
   const bool finite = s.u.allFinite() && s.v.allFinite() && s.a.allFinite();
   if (finite && (s.u.size() == 0 || s.u.cwiseAbs().maxCoeff() <= bound_)) return;
   const char* quantity = "displacement";

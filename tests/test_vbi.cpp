@@ -131,18 +131,23 @@ TEST_CASE("a parked vehicle: contact forces equal the axle loads and the deck de
   const Deck d = vbi_deck(beam(half_car + "<vehicle id=\"car\" type=\"hc\" from=\"0\" to=\"20\" speed=\"0\" start=\"4.6\"/>\n",
                                "<transient dt=\"0.002\" n_steps=\"300\"/><vbi initial=\"static\"/>"));
   const Result r = run(d);
-  // Static reference: the axle loads at x = 5.8 and 2.8 m, through the same shape functions.
-  const DofMap map(*d.model);
-  const auto& prob = *d.model->find_extension<VbiProblem>();
-  const auto static_peak = crawl_static_peaks(*d.model, map, prob,
-                                              transient_settings(d, map, {}), {map.equation(10, Dof::uz)});
-  const double W1 = r.contacts[0].W, W2 = r.contacts[1].W;
-  CHECK_THAT(W1 + W2, WithinRel((800 + 60 + 70) * 9.81, 1e-12));
+  // Axle loads by the lever rule: the body's 800 kg splits 1.8 : 1.2 between the axles at +1.2
+  // and -1.8 m, and each axle adds its wheel.
+  const double g = 9.81, W1 = (800 * 1.8 / 3.0 + 60) * g, W2 = (800 * 1.2 / 3.0 + 70) * g;
+  CHECK_THAT(r.contacts[0].W, WithinRel(W1, 1e-12));
+  CHECK_THAT(r.contacts[1].W, WithinRel(W2, 1e-12));
   for (const auto& row : r.forces) {
     CHECK_THAT(row[1], WithinRel(W1, 1e-9));
     CHECK_THAT(row[2], WithinRel(W2, 1e-9));
   }
-  for (const auto& row : r.mid) CHECK_THAT(row[1], WithinRel(static_peak[0], 1e-9));
+  // Midspan deflection of the simply supported 10 m beam under point loads at 5.8 and 2.8 m
+  // (Euler-Bernoulli; Hermite elements with consistent loads are exact at the nodes):
+  //   load P at a, b = L - a:  w(x) = P b x (L^2 - b^2 - x^2) / (6 L EI) for x <= a,
+  //                            w(x) = P a (L - x) (2 L x - x^2 - a^2) / (6 L EI) for x >= a.
+  const double L = 10, EI = 2e11 * 6.666666666666667e-05, x = 5;
+  const double front = W1 * (L - 5.8) * x * (L * L - 4.2 * 4.2 - x * x) / (6 * L * EI);
+  const double rear = W2 * 2.8 * (L - x) * (2 * L * x - x * x - 2.8 * 2.8) / (6 * L * EI);
+  for (const auto& row : r.mid) CHECK_THAT(row[1], WithinRel(-(front + rear), 1e-9));
 }
 
 TEST_CASE("the moving-force vehicle reproduces the kernel's moving force exactly") {
@@ -382,6 +387,15 @@ TEST_CASE("a bump throws a wheel: forces never pull, lift-off and landing are re
   CHECK(lowest == 0.0);  // it did leave the deck
   CHECK(r.contacts[0].lift_offs >= 1);
   CHECK(r.contacts[0].landings >= 1);
+  // The monolithic coupling finds the same lift-off and landing, with extra passes over the
+  // set of wheels in contact in those steps (reported as its iterations).
+  std::string mono_text = text;
+  replace(mono_text, "<vbi tolerance=\"1e-10\"/>", "<vbi coupling=\"monolithic\"/>");
+  const Result mono = run(read_deck_text((dir / "deck.xml").string(), mono_text, registries()));
+  CHECK(mono.contacts[0].lift_offs == r.contacts[0].lift_offs);
+  CHECK(mono.contacts[0].landings == r.contacts[0].landings);
+  CHECK(mono.stats.max_iterations >= 2);
+  CHECK(mono.stats.unconverged_steps == 0);
   // Energy sensible on landing: the discrete balance holds wherever the wheel stays on or off
   // the deck, and the two switches make or take no more than one step's tyre energy.
   const DofMap map(*d.model);
@@ -548,13 +562,14 @@ TEST_CASE("the vehicle library's static axle loads are the stated ones") {
     return kn;
   };
   const double t = 9.81;  // kN per tonne
+  // The files give 4-5 digits, chosen for the stated loads: they come out within 4e-4.
   const auto two = axle_loads("two-axle-truck.xml", "two-axle-truck");
-  CHECK_THAT(two[0], WithinRel(7.0 * t, 2e-3));
-  CHECK_THAT(two[1], WithinRel(11.5 * t, 2e-3));
+  CHECK_THAT(two[0], WithinRel(7.0 * t, 5e-4));
+  CHECK_THAT(two[1], WithinRel(11.5 * t, 5e-4));
   const auto three = axle_loads("three-axle-truck.xml", "three-axle-truck");
-  CHECK_THAT(three[0], WithinRel(35.6, 2e-3));
-  CHECK_THAT(three[1], WithinRel(142.3, 2e-3));
-  CHECK_THAT(three[2], WithinRel(142.3, 2e-3));
+  CHECK_THAT(three[0], WithinRel(35.6, 5e-4));
+  CHECK_THAT(three[1], WithinRel(142.3, 5e-4));
+  CHECK_THAT(three[2], WithinRel(142.3, 5e-4));
   const auto five = axle_loads("five-axle-tractor-semitrailer.xml", "five-axle-tractor-semitrailer");
   // Its springs settle both bodies level, so the tridem shares its 21.5 t equally; the inputs
   // have 7 digits.
@@ -662,7 +677,7 @@ TEST_CASE("the library's tractor with semi-trailer parked on a grillage starts i
   REQUIRE(r.contacts.size() == 10);
   double weight = 0;
   for (const Contact& c : r.contacts) weight += c.W;
-  CHECK_THAT(weight, WithinRel(40000 * 9.81, 1e-6));
+  CHECK_THAT(weight, WithinRel(40000 * 9.81, 1e-12));
   const std::vector<double>& first = r.forces.front();
   CHECK_THAT(std::accumulate(first.begin() + 1, first.end(), 0.0), WithinRel(weight, 1e-12));
   for (const auto& row : r.forces)

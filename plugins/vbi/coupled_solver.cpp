@@ -210,7 +210,8 @@ void CoupledRun::vehicle_forces(std::size_t v, const std::vector<double>& P_hat,
     return;
   }
   // P_k = P_hat_k + s_k (y_k - a_w,k), a_w = b + w A_inv E P: a small system, re-solved
-  // without the wheels that would pull on the deck.
+  // without the wheels that would pull on the deck, and with those that would press on it
+  // again (a wheel in the air whose tyre the others' forces push down).
   const auto nw = static_cast<Eigen::Index>(run.contacts.size());
   std::vector<bool> active(run.contacts.size());
   for (std::size_t i = 0; i < run.contacts.size(); ++i) active[i] = true;
@@ -227,13 +228,21 @@ void CoupledRun::vehicle_forces(std::size_t v, const std::vector<double>& P_hat,
           A(i, j) += s[k] * w * run.A_inv(c.dof, contacts_[run.contacts[static_cast<std::size_t>(j)]].dof);
     }
     const Eigen::VectorXd Pv = A.partialPivLu().solve(rhs);
+    for (Eigen::Index i = 0; i < nw; ++i) P[run.contacts[static_cast<std::size_t>(i)]] = std::max(0.0, Pv[i]);
     bool changed = false;
     for (Eigen::Index i = 0; i < nw; ++i) {
-      if (active[static_cast<std::size_t>(i)] && Pv[i] < 0) {
-        active[static_cast<std::size_t>(i)] = false;
+      const auto iu = static_cast<std::size_t>(i);
+      const std::size_t k = run.contacts[iu];
+      double trial = Pv[i];
+      if (!active[iu]) {  // the force its tyre would take at the wheel's acceleration under the others
+        double a_w = run.b[contacts_[k].dof];
+        for (std::size_t j : run.contacts) a_w += w * run.A_inv(contacts_[k].dof, contacts_[j].dof) * P[j];
+        trial = P_hat[k] + s[k] * (y[k] - a_w);
+      }
+      if (active[iu] != (trial > 0)) {
+        active[iu] = trial > 0;
         changed = true;
       }
-      P[run.contacts[static_cast<std::size_t>(i)]] = std::max(0.0, Pv[i]);
     }
     if (!changed) return;
   }
@@ -327,7 +336,9 @@ void CoupledRun::solve_monolithic(const Eigen::VectorXd& x0, const std::vector<d
   deck_acceleration(x0, y0);
   Eigen::VectorXd P = Eigen::VectorXd::Zero(nc);
   bool settled = false;
+  int passes = 0;
   for (int pass = 0; pass <= nc + 1 && !settled; ++pass) {
+    ++passes;
     // Active rows: P_k + s_k w sum_l (G_kl + Ainv_kl) P_l = P_hat_k + s_k (y0_k - b_k); inactive: P_k = 0.
     Eigen::MatrixXd A = Eigen::MatrixXd::Identity(nc, nc);
     Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nc);
@@ -373,7 +384,7 @@ void CoupledRun::solve_monolithic(const Eigen::VectorXd& x0, const std::vector<d
   }
   // A wheel out of contact carries exactly 0; rigid contacts (moving masses) are bilateral.
   for (std::size_t k = 0; k < contacts_.size(); ++k) contacts_[k].force = P[static_cast<Eigen::Index>(k)];
-  report_.iterations = 1;
+  report_.iterations = passes;  // one unless a wheel lifted off or landed
   report_.residual = 0;
   report_.converged = settled;  // the set of wheels in contact did not settle otherwise
 }
@@ -473,6 +484,7 @@ void CoupledRun::commit(long step, double t) {
 }
 
 CoupledStats CoupledRun::run(std::span<StepObserver* const> bridge_observers, std::span<VbiObserver* const> observers) {
+  constexpr long max_warnings = 10;  // of steps that did not converge, printed
   const auto start = std::chrono::steady_clock::now();
   if (settings_.method != TransientMethod::direct)
     throw ModelError("vehicle-bridge coupling integrates the bridge directly: use method=\"direct\" in <transient>");
@@ -518,11 +530,21 @@ CoupledStats CoupledRun::run(std::span<StepObserver* const> bridge_observers, st
     if (!report_.converged) {
       ++stats_.unconverged_steps;
       char msg[256];
-      std::snprintf(msg, sizeof msg,
-                    "coupling did not converge at step %ld, t = %.6g s: %d iterations, residual %.3g (tolerance %.3g)",
-                    step, t, report_.iterations, report_.residual, coupling_.tolerance);
+      if (coupling_.method == CouplingSettings::Method::monolithic)
+        std::snprintf(msg, sizeof msg,
+                      "coupling did not converge at step %ld, t = %.6g s: the set of wheels in contact did not settle "
+                      "after %d passes (wheels keep lifting off and landing)",
+                      step, t, report_.iterations);
+      else
+        std::snprintf(msg, sizeof msg,
+                      "coupling did not converge at step %ld, t = %.6g s: %d iterations, residual %.3g (tolerance %.3g)",
+                      step, t, report_.iterations, report_.residual, coupling_.tolerance);
       if (coupling_.stop_on_failure) throw SolverError(msg);
-      if (stats_.unconverged_steps <= 10) std::fprintf(stderr, "trestle: warning: %s\n", msg);
+      if (stats_.unconverged_steps <= max_warnings)
+        std::fprintf(stderr, "trestle: warning: %s%s\n", msg,
+                     stats_.unconverged_steps == max_warnings ? "; further steps that do not converge are only counted "
+                                                                 "(unconverged_steps in the summary)"
+                                                               : "");
     }
     commit(step, t);
     // load_now_ now holds the loads that acted, contact forces included.

@@ -129,7 +129,7 @@ int main(int argc, char** argv) {
   std::string lab = read(lab_path), lab_mono = lab;
   replace(lab_mono, "coupling=\"iterative\"", "coupling=\"monolithic\"");
   std::printf("Seed lab crossing (905 DOFs, 455 of them out of plane, 4,500 steps of 1 ms), fastest of %d runs:\n", lab_runs);
-  print("iterative, tolerance 1e-8", best_of(lab_runs, [&] { return run_vbi(lab_path, lab, reg, "@1.5,0,0"); }), 4500);
+  print("iterative, tolerance 1e-9", best_of(lab_runs, [&] { return run_vbi(lab_path, lab, reg, "@1.5,0,0"); }), 4500);
   print("monolithic", best_of(lab_runs, [&] { return run_vbi(lab_path, lab_mono, reg, "@1.5,0,0"); }), 4500);
   if (lab_only) return 0;
 

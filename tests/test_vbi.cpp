@@ -227,21 +227,64 @@ TEST_CASE("at 20 m/s a stiff car follows the moving mass until its wheel leaves 
   CHECK(worst < 1e-3 * max_abs(mass.mid));
 }
 
-TEST_CASE("iterative and monolithic coupling agree on the lab crossing with a rough road") {
+// Every recorded response of a run, channel by channel: the deck's recorders, the contact
+// forces and the vehicles' histories (DOFs, their accelerations and the body sensors).
+struct Channel {
+  std::string name;
+  std::vector<double> values;
+};
+
+std::vector<Channel> all_channels(const Deck& d) {
+  const DofMap map(*d.model);
+  const RayleighDamping rd = resolve_rayleigh(d, map);
+  auto recs = make_recorders(d, map, rd);
+  const auto& prob = *d.model->find_extension<VbiProblem>();
+  auto hist = make_run_histories(prob);
+  std::vector<StepObserver*> bo;
+  for (auto& r : recs) bo.push_back(r.get());
+  std::vector<VbiObserver*> vo;
+  for (auto& h : hist) vo.push_back(h.get());
+  CoupledRun run(*d.model, map, prob, transient_settings(d, map, rd));
+  run.run(bo, vo);
+  std::vector<Channel> out;
+  auto add = [&](const HistoryRecorder& h) {
+    for (std::size_t c = 0; c < h.channels().size(); ++c) {
+      Channel ch{h.name() + ":" + h.channels()[c].name, {}};
+      for (const auto& row : h.rows()) ch.values.push_back(row[c + 1]);
+      out.push_back(std::move(ch));
+    }
+  };
+  for (auto& r : recs) add(*r);
+  for (auto& h : hist)
+    if (h->history().name() != "iterations") add(h->history());
+  return out;
+}
+
+TEST_CASE("iterative and monolithic coupling agree on the lab crossing with a rough road, in every response") {
+  // The shipped deck at its tolerance, the whole crossing, on a road whose two tracks differ so
+  // that the body rolls; each channel is compared against its own peak.
   auto deck = [](const std::string& coupling) {
     std::ifstream in(test::source_path("examples/seed-lab/lab-crossing.xml"));
     std::string text((std::istreambuf_iterator<char>(in)), {});
-    // A rough road, a shorter run, and the coupling under test.
-    replace(text, "<road id=\"floor\" type=\"smooth\"/>", "<road id=\"floor\" type=\"iso8608\" class=\"C\" seed=\"7\"/>");
-    replace(text, "duration=\"4.5\"", "duration=\"2.0\"");
-    replace(text, "coupling=\"iterative\" tolerance=\"1e-8\"", "coupling=\"" + coupling + "\" tolerance=\"1e-12\"");
+    replace(text, "<road id=\"floor\" type=\"smooth\"/>",
+            "<road id=\"floor\" type=\"iso8608\" class=\"C\" seed=\"7\" tracks=\"independent\"/>");
+    replace(text, "coupling=\"iterative\"", "coupling=\"" + coupling + "\"");
     return read_deck_text(test::source_path("examples/seed-lab/lab-crossing.xml"), text, registries());
   };
-  const Result it = run(deck("iterative")), mono = run(deck("monolithic"));
-  CHECK(it.stats.unconverged_steps == 0);
-  CHECK(max_abs_difference(it.mid, mono.mid) <= 1e-6 * max_abs(mono.mid));
-  CHECK(max_abs_difference(it.forces, mono.forces) <= 1e-6 * max_abs(mono.forces));
-  CHECK(max_abs_difference(it.vehicle, mono.vehicle) <= 1e-6 * max_abs(mono.vehicle));
+  const auto it = all_channels(deck("iterative")), mono = all_channels(deck("monolithic"));
+  REQUIRE(it.size() == mono.size());
+  CHECK(it.size() == 2 + 4 + 2 * 7 + 3);  // midspan u and a, four wheels, seven DOFs and their accelerations, three sensors
+  for (std::size_t c = 0; c < it.size(); ++c) {
+    REQUIRE(it[c].values.size() == mono[c].values.size());
+    double peak = 0, diff = 0;
+    for (std::size_t i = 0; i < it[c].values.size(); ++i) {
+      peak = std::max(peak, std::abs(mono[c].values[i]));
+      diff = std::max(diff, std::abs(it[c].values[i] - mono[c].values[i]));
+    }
+    INFO(it[c].name << ": peak " << peak << ", largest difference " << diff);
+    CHECK(peak > 0);
+    CHECK(diff <= 1e-6 * peak);
+  }
 }
 
 // Iterations after a step's first bridge solve update the bridge by superposing its kept unit
@@ -286,7 +329,7 @@ TEST_CASE("every iterative step leaves the bridge in balance with the contact fo
   CHECK(balance.steps == stats.steps);
   // Round-off in the Newmark updates of u and v grows with the steps: 4e-12 after 1.2 s, the
   // same as with a fresh bridge solve each iteration. An error in the superposition would
-  // show at the iteration's tolerance, 1e-8.
+  // show at the iteration's tolerance, 1e-9.
   INFO("worst relative imbalance " << balance.worst);
   CHECK(balance.worst < 1e-10);
 }

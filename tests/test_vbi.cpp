@@ -481,6 +481,69 @@ TEST_CASE("vehicle deck errors name the place") {
                     Contains("no road with id 'x'"));
 }
 
+TEST_CASE("speed profiles: constant acceleration, braking to a stop, and speed points") {
+  // Braking from 5 m/s at 5 m/s^2 stops after 1 s and 2.5 m, and stays stopped.
+  const SpeedProfile brake = SpeedProfile::constant_acceleration(5, -5);
+  CHECK_THAT(brake.distance(0.5), WithinAbs(5 * 0.5 - 2.5 * 0.25, 1e-15));
+  CHECK_THAT(brake.speed(0.5), WithinAbs(2.5, 1e-15));
+  CHECK(brake.acceleration(0.5) == -5);
+  for (double t : {1.0, 1.5, 10.0}) {
+    CHECK_THAT(brake.distance(t), WithinAbs(2.5, 1e-15));
+    CHECK(brake.speed(t) == 0);
+    CHECK(brake.acceleration(t) == 0);
+  }
+  const SpeedProfile accelerate = SpeedProfile::constant_acceleration(2, 3);
+  CHECK_THAT(accelerate.distance(4), WithinAbs(2 * 4 + 1.5 * 16, 1e-13));
+  // From rest to 10 m/s in 2 s, steady until 5 s, to rest at 7 s.
+  const SpeedProfile trip = SpeedProfile::through_points(0, {{2, 10}, {5, 10}, {7, 0}});
+  CHECK_THAT(trip.distance(1), WithinAbs(2.5, 1e-14));
+  CHECK_THAT(trip.distance(2), WithinAbs(10, 1e-14));
+  CHECK_THAT(trip.distance(4), WithinAbs(30, 1e-14));
+  CHECK_THAT(trip.distance(6), WithinAbs(40 + 10 - 2.5, 1e-13));
+  CHECK_THAT(trip.distance(9), WithinAbs(50, 1e-13));
+  CHECK(trip.acceleration(1) == 5);
+  CHECK(trip.acceleration(3) == 0);
+  CHECK(trip.acceleration(6) == -5);
+  CHECK(trip.speed(8) == 0);
+  CHECK_THROWS_AS(SpeedProfile::through_points(1, {{2, 1}, {2, 3}}), std::invalid_argument);
+  CHECK_THROWS_AS(SpeedProfile::through_points(1, {{2, -1}}), std::invalid_argument);
+
+  // In a deck: <speed_point>s, and their errors.
+  const Deck d = vbi_deck(beam("<moving_force id=\"f\"><axle x=\"0\" force=\"1e4\"/></moving_force>\n"
+                               "<vehicle id=\"v\" type=\"f\" from=\"0\" to=\"20\" speed=\"0\" start=\"1\">"
+                               "<speed_point t=\"2\" speed=\"10\"/><speed_point t=\"5\" speed=\"10\"/></vehicle>\n",
+                               ""));
+  const VehiclePlacement& v = d.model->find_extension<VbiProblem>()->vehicles[0];
+  CHECK_THAT(v.wheel_position(0, 4), WithinAbs(1 + 30, 1e-13));
+  CHECK_THAT(v.wheel_rate_change(1), WithinAbs(5, 1e-15));
+  CHECK_THROWS_WITH(vbi_deck(beam("<moving_force id=\"f\"><axle x=\"0\" force=\"1e4\"/></moving_force>\n"
+                                  "<vehicle id=\"v\" type=\"f\" from=\"0\" to=\"20\" speed=\"1\">"
+                                  "<speed_point t=\"2\" speed=\"3\"/><speed_point t=\"1\" speed=\"3\"/></vehicle>\n",
+                                  "")),
+                    Contains("vbi.xml:") && Contains("speed points must come at increasing times (t = 1 s after t = 2 s)"));
+  CHECK_THROWS_WITH(vbi_deck(beam("<moving_force id=\"f\"><axle x=\"0\" force=\"1e4\"/></moving_force>\n"
+                                  "<vehicle id=\"v\" type=\"f\" from=\"0\" to=\"20\" speed=\"1\" acceleration=\"2\">"
+                                  "<speed_point t=\"2\" speed=\"3\"/></vehicle>\n",
+                                  "")),
+                    Contains("vbi.xml:") && Contains("give either acceleration or <speed_point>s"));
+}
+
+TEST_CASE("a force that brakes to a stop at midspan leaves the beam at the static deflection") {
+  // 4 m/s, braking at 2 m/s^2 from x = 1 m: it stops at x = 5 m after 2 s and stays. Damping
+  // of 5 % takes the free vibration down by exp(-0.05 x 28.7 rad/s x 10 s) ~ 6e-7.
+  const Deck d = vbi_deck(beam("<moving_force id=\"f\"><axle x=\"0\" force=\"1e4\"/></moving_force>\n"
+                               "<vehicle id=\"v\" type=\"f\" from=\"0\" to=\"20\" speed=\"4\" acceleration=\"-2\" start=\"1\"/>\n",
+                               "<transient dt=\"0.005\" duration=\"12\"/><rayleigh zeta=\"0.05\" f1=\"4\" f2=\"40\"/>"));
+  const Result r = run(d);
+  const VehiclePlacement& v = d.model->find_extension<VbiProblem>()->vehicles[0];
+  for (double t : {2.0, 3.0, 12.0}) CHECK_THAT(v.wheel_position(0, t), WithinAbs(5, 1e-14));
+  const double EI = 2e11 * 6.666666666666667e-05, at_rest = -1e4 * 1000 / (48 * EI);  // P L^3 / (48 EI)
+  CHECK_THAT(r.mid.back()[1], WithinRel(at_rest, 1e-6));
+  double deepest = 0;
+  for (const auto& row : r.mid) deepest = std::min(deepest, row[1]);
+  CHECK(deepest < at_rest);  // it overshot on stopping
+}
+
 TEST_CASE("a quarter car parked at midspan equals the same springs and masses built in the kernel") {
   // The vehicle starts in its static equilibrium on an undeflected beam at rest. In the kernel
   // the body and wheel are point masses on springs attached to midspan node 10, loaded by their

@@ -111,7 +111,7 @@ void CoupledRun::update_kinematics(double t) {
     const RoadProfile& road = v.track[c.wheel] == 0 ? *v.road->left : *v.road->right;
     c.road = road.elevation(c.position);
     c.rate = v.wheel_rate(t);
-    c.rate_change = v.backward ? -v.acceleration : v.acceleration;
+    c.rate_change = v.wheel_rate_change(t);
     c.road_rate = road.slope(c.position) * c.rate;
     v.wheel_lanes[c.wheel]->locate(c.position, point);
     c.on_deck = point.on_deck();

@@ -154,11 +154,13 @@ void build_truck(const ItemInput& in, Model& model) {
   add_vehicle_type(in, model, std::move(v));
 }
 
-std::string metres(double x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g m", x);
+std::string with_unit(double x, const char* unit) {
+  char text[48];
+  std::snprintf(text, sizeof text, "%g %s", x, unit);
   return text;
 }
+std::string metres(double x) { return with_unit(x, "m"); }
+std::string seconds(double t) { return with_unit(t, "s"); }
 
 Schema tractor_semitrailer_schema() {
   Schema s("tractor_semitrailer",
@@ -294,6 +296,15 @@ std::shared_ptr<Schema> sensor_schema() {
   return s;
 }
 
+std::shared_ptr<Schema> speed_point_schema() {
+  auto s = std::make_shared<Schema>(
+      "speed_point", "A point of a speed profile: the speed changes linearly from the previous point (at first, speed at t = 0) "
+                     "to this one, and stays at the last point's after it.");
+  s->add(ParamSpec::real("t", "s", "Time.").positive());
+  s->add(ParamSpec::real("speed", "m/s", "Speed at that time.").non_negative());
+  return s;
+}
+
 Schema vehicle_schema() {
   Schema s("vehicle", "A vehicle of a given type travelling along a lane: a beam line (from, to) or a grillage lane (grillage, offset).");
   s.add(ParamSpec::text("id", "Name of this vehicle."));
@@ -303,7 +314,8 @@ Schema vehicle_schema() {
   s.add(ParamSpec::text("grillage", "Grillage lane: the grillage's id.").optional());
   s.add(ParamSpec::real("offset", "m", "Grillage lane: transverse position y of the vehicle's centre line.").defaults_to("0"));
   s.add(ParamSpec::real("speed", "m/s", "Speed at t = 0.").non_negative());
-  s.add(ParamSpec::real("acceleration", "m/s^2", "Constant acceleration (negative: braking).").defaults_to("0"));
+  s.add(ParamSpec::real("acceleration", "m/s^2", "Constant acceleration (negative: braking, until the vehicle stops; it then stays).")
+            .defaults_to("0"));
   s.add(ParamSpec::real("start", "m", "Distance of the centre of mass along the lane at t = 0 (negative: on the approach road).").defaults_to("0"));
   s.add(ParamSpec::choice("direction", {"forward", "backward"}, "forward: from the lane's start to its end; backward: the other way.").defaults_to("forward"));
   s.add(ParamSpec::text("road", "The road profile (a <road> id); default smooth.").optional());
@@ -311,6 +323,7 @@ Schema vehicle_schema() {
                         "Counterweight at the body's centre of mass (negative: a lighter body); changes the static wheel loads.")
             .defaults_to("0"));
   s.children.push_back({"sensor", sensor_schema(), 0, -1});
+  s.children.push_back({"speed_point", speed_point_schema(), 0, -1});
   return s;
 }
 
@@ -339,8 +352,24 @@ void build_vehicle(const ItemInput& in, Model& model) {
     spec.body_mass += added;  // a point mass at the centre of mass adds no pitch or roll inertia
     v.model = std::make_shared<const VehicleModel>(std::move(spec), CouplingSettings::gravity);
   }
-  v.speed = p.real("speed");
-  v.acceleration = p.real("acceleration");
+  const auto speed_points = in.children_named("speed_point");
+  if (speed_points.empty()) {
+    v.motion = SpeedProfile::constant_acceleration(p.real("speed"), p.real("acceleration"));
+  } else {
+    if (p.real("acceleration") != 0)
+      throw InputError(p.where("acceleration"), "vehicle '" + v.id + "': give either acceleration or <speed_point>s, not both");
+    std::vector<std::pair<double, double>> points;
+    double t_prev = 0;
+    for (const ItemInput* sp : speed_points) {
+      const double t = sp->params.real("t");
+      if (!(t > t_prev))
+        throw InputError(sp->params.where("t"), "speed points must come at increasing times (t = " + seconds(t) +
+                                                    " after t = " + seconds(t_prev) + ")");
+      points.emplace_back(t, sp->params.real("speed"));
+      t_prev = t;
+    }
+    v.motion = SpeedProfile::through_points(p.real("speed"), points);
+  }
   v.start = p.real("start");
   v.backward = p.text("direction") == "backward";
   const bool beam = p.has("from") || p.has("to");

@@ -10,6 +10,7 @@
 
 #include "core/lane.hpp"
 #include "plugins/vbi/roughness.hpp"
+#include "plugins/vbi/speed_profile.hpp"
 #include "plugins/vbi/vehicle.hpp"
 
 namespace trestle::vbi {
@@ -24,22 +25,22 @@ struct VehiclePlacement {
   std::shared_ptr<const VehicleModel> model;
   std::vector<std::shared_ptr<const Lane>> wheel_lanes;  // one per wheel
   double start = 0;         // travelled distance of the centre of mass at t = 0, m along the lane
-  double speed = 0;         // m/s at t = 0
-  double acceleration = 0;  // m/s^2 (constant)
+  SpeedProfile motion = SpeedProfile::constant_acceleration(0, 0);
   bool backward = false;    // travels from the lane's end towards its start
   std::vector<int> track;   // per wheel: 0 left (y >= 0), 1 right
   std::shared_ptr<const TwoTrackProfile> road;
   std::vector<VehicleSensor> sensors;
   SourceLocation where;
 
-  double travelled(double t) const { return start + speed * t + 0.5 * acceleration * t * t; }
-  double travel_speed(double t) const { return speed + acceleration * t; }
+  double travelled(double t) const { return start + motion.distance(t); }
+  double travel_speed(double t) const { return motion.speed(t); }
   // Position of wheel k along its lane and its rate of change.
   double wheel_position(std::size_t k, double t) const {
     const double d = travelled(t) + model->spec().wheels[k].x;
     return backward ? wheel_lanes[k]->length() - d : d;
   }
   double wheel_rate(double t) const { return backward ? -travel_speed(t) : travel_speed(t); }
+  double wheel_rate_change(double t) const { return backward ? -motion.acceleration(t) : motion.acceleration(t); }
 };
 
 struct CouplingSettings {

@@ -378,6 +378,29 @@ TEST_CASE("tabulated profile") {
   CHECK_THROWS_AS(tabulated_profile({0.0}, {0.0}), std::invalid_argument);
   CHECK_THROWS_AS(tabulated_profile({0.0, 1.0, 1.0}, {0.0, 0.0, 0.0}), std::invalid_argument);
   CHECK_THROWS_AS(tabulated_profile({0.0, NAN}, {0.0, 0.0}), std::invalid_argument);
+  CHECK_THROWS_AS(tabulated_profile({0.0, 1.0}, {0.0, 0.0}, -1), std::invalid_argument);
+}
+
+TEST_CASE("a tabulated profile averaged over a tyre patch") {
+  // The same triangle, a = 0.5 m. By hand: at the top the two halves of the patch average
+  // 0.00875 each; at x = 0 the patch holds 0.25 m of flat road and 0.25 m rising to 0.0025;
+  // beyond the end it is the last value.
+  const auto raw = tabulated_profile({0.0, 1.0, 3.0}, {0.0, 0.01, -0.01});
+  const auto p = tabulated_profile({0.0, 1.0, 3.0}, {0.0, 0.01, -0.01}, 0.5);
+  CHECK_THAT(p->elevation(1.0), WithinAbs(0.00875, 1e-17));
+  CHECK_THAT(p->elevation(0.0), WithinAbs(0.000625, 1e-17));
+  CHECK_THAT(p->elevation(3.5), WithinAbs(-0.01, 1e-17));
+  CHECK_THAT(p->elevation(-5.0), WithinAbs(0.0, 1e-17));
+  CHECK_THAT(p->slope(1.0), WithinAbs(0.0, 1e-17));
+  CHECK_THAT(p->slope(2.0), WithinAbs(-0.01, 1e-16));  // inside one segment, the segment's slope
+  for (double x : {0.13, 0.9, 1.07, 2.6, 2.9}) {
+    INFO("x = " << x);
+    // Simpson's rule on 2,000 panels, which is exact on each linear piece but for the kink.
+    CHECK_THAT(p->elevation(x), WithinAbs(simpson_average(*raw, x, 0.5, 2000), 1e-9));
+    // The slope is the derivative of the averaged elevation.
+    const double h = 1e-6;
+    CHECK_THAT(p->slope(x), WithinAbs((p->elevation(x + h) - p->elevation(x - h)) / (2 * h), 1e-8));
+  }
 }
 
 namespace {
@@ -408,13 +431,22 @@ TEST_CASE("read_profile_csv") {
                      "  # halfway\n"
                      "2.0,-0.002\n"
                      "4,+1e-3\n");
-    const auto p = read_profile_csv(f.str());
+    const TwoTrackProfile road = read_profile_csv(f.str());
+    const auto& p = road.left;
+    CHECK(road.right == road.left);  // one column: both tracks
     CHECK(p->elevation(0.0) == 0.002);
     CHECK_THAT(p->elevation(1.0), WithinAbs(0.0, 1e-18));
     CHECK_THAT(p->elevation(3.0), WithinAbs(-0.0005, 1e-18));
     CHECK(p->elevation(9.0) == 1e-3);
     CHECK_THAT(p->slope(1.0), WithinRel(-0.002, 4 * eps));
     CHECK(p->slope(9.0) == 0.0);
+  }
+  SECTION("two wheel tracks, smoothed over a tyre patch") {
+    const TempFile f("trestle_roughness_two.csv", "x_m,left_m,right_m\n0,0,0\n1,0.01,-0.02\n3,-0.01,0\n");
+    const TwoTrackProfile road = read_profile_csv(f.str(), 0.5);
+    CHECK_THAT(road.left->elevation(1.0), WithinAbs(0.00875, 1e-17));    // the triangle's top, averaged
+    // Right: -0.0175 on average over [0.75, 1], -0.01875 over [1, 1.25].
+    CHECK_THAT(road.right->elevation(1.0), WithinAbs(-0.018125, 1e-17));
   }
 
   const auto message = [](const std::string& name, const std::string& text) {
@@ -442,6 +474,10 @@ TEST_CASE("read_profile_csv") {
   SECTION("fewer than 2 rows") {
     CHECK_THAT(message("trestle_roughness_short.csv", "x_m,r_m\n0,0\n"), Contains("trestle_roughness_short.csv:2:"));
     CHECK_THAT(message("trestle_roughness_empty.csv", ""), Contains("trestle_roughness_empty.csv:1:"));
+  }
+  SECTION("a row short of a two-track header's columns") {
+    const std::string m = message("trestle_roughness_two_short.csv", "x_m,left_m,right_m\n0,0,0\n1,0.01\n");
+    CHECK_THAT(m, Contains("trestle_roughness_two_short.csv:3:") && Contains("expected 3"));
   }
   SECTION("a header in other units") {
     CHECK_THAT(message("trestle_roughness_mm.csv", "x_m,r_mm\n0,0\n1,2\n"), Contains("trestle_roughness_mm.csv:1:"));

@@ -544,6 +544,27 @@ TEST_CASE("a force that brakes to a stop at midspan leaves the beam at the stati
   CHECK(deepest < at_rest);  // it overshot on stopping
 }
 
+TEST_CASE("a measured road in a deck: two tracks, a tyre patch, and options that do not apply") {
+  const auto dir = std::filesystem::temp_directory_path() / "trestle-vbi-csv-road";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "two.csv") << "x_m,left_m,right_m\n0,0,0\n1,0.01,-0.02\n3,-0.01,0\n";
+  const std::string deck = (dir / "deck.xml").string();
+  auto road = [&](const std::string& attributes) {
+    return read_deck_text(deck, beam("<road id=\"r\" type=\"csv\" file=\"two.csv\" " + attributes + "/>\n", ""), registries());
+  };
+  const Deck d = road("contact_length=\"0.5\"");
+  const TwoTrackProfile& r = *d.model->find_extension<VbiProblem>()->roads.at("r");
+  CHECK_THAT(r.left->elevation(1.0), WithinAbs(0.00875, 1e-17));
+  CHECK_THAT(r.right->elevation(1.0), WithinAbs(-0.018125, 1e-17));
+  CHECK_THROWS_WITH(road("tracks=\"independent\""), Contains("deck.xml:") && Contains("tracks come from its file"));
+  CHECK_THROWS_WITH(road("seed=\"3\""), Contains("deck.xml:") && Contains("seed does not apply to a road of type csv"));
+  CHECK_THROWS_WITH(read_deck_text(deck, beam("<road id=\"r\" type=\"smooth\" class=\"C\"/>\n", ""), registries()),
+                    Contains("class does not apply to a road of type smooth"));
+  CHECK_THROWS_WITH(read_deck_text(deck, beam("<road id=\"r\" type=\"iso8608\" file=\"two.csv\"/>\n", ""), registries()),
+                    Contains("file does not apply to a road of type iso8608"));
+  std::filesystem::remove_all(dir);
+}
+
 TEST_CASE("a quarter car parked at midspan equals the same springs and masses built in the kernel") {
   // The vehicle starts in its static equilibrium on an undeflected beam at rest. In the kernel
   // the body and wheel are point masses on springs attached to midspan node 10, loaded by their

@@ -25,7 +25,9 @@ class Smooth final : public RoadProfile {
 
 class Table final : public RoadProfile {
  public:
-  Table(std::vector<double> x, std::vector<double> r) : x_(std::move(x)), r_(std::move(r)) {}
+  Table(std::vector<double> x, std::vector<double> r) : x_(std::move(x)), r_(std::move(r)), area_(x_.size(), 0.0) {
+    for (std::size_t i = 1; i < x_.size(); ++i) area_[i] = area_[i - 1] + 0.5 * (r_[i - 1] + r_[i]) * (x_[i] - x_[i - 1]);
+  }
   double elevation(double x) const override {
     if (x <= x_.front()) return r_.front();
     if (x >= x_.back()) return r_.back();
@@ -38,6 +40,13 @@ class Table final : public RoadProfile {
     const std::size_t i = segment(x);
     return (r_[i + 1] - r_[i]) / (x_[i + 1] - x_[i]);
   }
+  // The integral of r from the first point to x (the profile continued flat beyond its ends).
+  double integral(double x) const {
+    if (x <= x_.front()) return r_.front() * (x - x_.front());
+    if (x >= x_.back()) return area_.back() + r_.back() * (x - x_.back());
+    const std::size_t i = segment(x);
+    return area_[i] + 0.5 * (r_[i] + elevation(x)) * (x - x_[i]);
+  }
 
  private:
   // The k with x_k <= x < x_k+1, for x_front <= x < x_back.
@@ -45,6 +54,22 @@ class Table final : public RoadProfile {
     return static_cast<std::size_t>(std::upper_bound(x_.begin(), x_.end(), x) - x_.begin()) - 1;
   }
   std::vector<double> x_, r_;
+  std::vector<double> area_;  // integral of r from x_front to x_k
+};
+
+// A tabulated profile averaged over a tyre patch [x - a/2, x + a/2], exactly: the difference
+// of its integral over the patch, and of its elevations at the patch's ends for the slope.
+class PatchAveragedTable final : public RoadProfile {
+ public:
+  PatchAveragedTable(std::shared_ptr<const Table> table, double a) : table_(std::move(table)), a_(a) {}
+  double elevation(double x) const override {
+    return (table_->integral(x + 0.5 * a_) - table_->integral(x - 0.5 * a_)) / a_;
+  }
+  double slope(double x) const override { return (table_->elevation(x + 0.5 * a_) - table_->elevation(x - 0.5 * a_)) / a_; }
+
+ private:
+  std::shared_ptr<const Table> table_;
+  double a_;
 };
 
 // The tyre-patch average of cos(2 pi n x + phi) over [x - a/2, x + a/2] is the same cosine
@@ -177,7 +202,9 @@ TwoTrackProfile iso_8608_profiles(const IsoRoughnessOptions& o, TrackCorrelation
   return p;
 }
 
-std::shared_ptr<const RoadProfile> tabulated_profile(std::vector<double> x, std::vector<double> r) {
+std::shared_ptr<const RoadProfile> tabulated_profile(std::vector<double> x, std::vector<double> r, double contact_length) {
+  if (!(std::isfinite(contact_length) && contact_length >= 0))
+    throw std::invalid_argument("a tabulated road profile's contact_length must be finite and >= 0");
   if (x.size() < 2 || x.size() != r.size())
     throw std::invalid_argument("a tabulated road profile needs as many x as r values, at least 2");
   for (std::size_t i = 0; i < x.size(); ++i) {
@@ -185,7 +212,9 @@ std::shared_ptr<const RoadProfile> tabulated_profile(std::vector<double> x, std:
       throw std::invalid_argument("a tabulated road profile needs finite x and r values");
     if (i > 0 && !(x[i] > x[i - 1])) throw std::invalid_argument("tabulated road profile x must increase strictly");
   }
-  return std::make_shared<Table>(std::move(x), std::move(r));
+  auto table = std::make_shared<Table>(std::move(x), std::move(r));
+  if (contact_length == 0) return table;
+  return std::make_shared<PatchAveragedTable>(std::move(table), contact_length);
 }
 
 namespace {
@@ -224,60 +253,72 @@ bool parse_number(std::string_view text, double& value) {
 
 }  // namespace
 
-std::shared_ptr<const RoadProfile> read_profile_csv(const std::string& path) {
+TwoTrackProfile read_profile_csv(const std::string& path, double contact_length) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open the road profile file");
 
-  std::vector<double> x, r;
+  // Column 0 is x; then one elevation (both tracks) or two (left, right).
+  std::vector<double> x;
+  std::vector<std::vector<double>> r;
+  std::size_t columns = 0;
   std::string line, previous_x;
   int number = 0, previous_line = 0;
-  bool header = false;
   while (std::getline(in, line)) {
     ++number;
     const std::string_view text = trim(line);
     if (text.empty() || text.front() == '#') continue;
     const std::vector<std::string_view> fields = split_commas(text);
-    if (!header) {
-      if (fields.size() != 2 || fields[0] != "x_m" || fields[1] != "r_m") {
+    if (columns == 0) {
+      const bool one = fields.size() == 2 && fields[0] == "x_m" && fields[1] == "r_m";
+      const bool two = fields.size() == 3 && fields[0] == "x_m" && fields[1] == "left_m" && fields[2] == "right_m";
+      if (!one && !two) {
         std::ostringstream s;
-        s << "expected the header row \"x_m,r_m\" (distance and elevation in metres), found \"" << text << '"';
+        s << "expected the header row \"x_m,r_m\" (distance and elevation in metres) or \"x_m,left_m,right_m\" (two "
+             "wheel tracks), found \""
+          << text << '"';
         fail(path, number, s.str());
       }
-      header = true;
+      columns = fields.size();
+      r.resize(columns - 1);
       continue;
     }
-    if (fields.size() != 2) {
+    if (fields.size() != columns) {
       std::ostringstream s;
-      s << "expected 2 comma-separated numbers (x_m, r_m), found " << fields.size() << " fields";
+      s << "expected " << columns << " comma-separated numbers (" << (columns == 2 ? "x_m, r_m" : "x_m, left_m, right_m")
+        << "), found " << fields.size() << " fields";
       fail(path, number, s.str());
     }
-    double xv = 0, rv = 0;
-    for (int k = 0; k < 2; ++k) {
-      if (!parse_number(fields[static_cast<std::size_t>(k)], k == 0 ? xv : rv)) {
+    std::vector<double> values(columns);
+    for (std::size_t k = 0; k < columns; ++k) {
+      if (!parse_number(fields[k], values[k])) {
         std::ostringstream s;
-        s << (k == 0 ? "x_m" : "r_m") << " \"" << fields[static_cast<std::size_t>(k)] << "\" is not a finite number";
+        s << (k == 0 ? "x_m" : columns == 2 ? "r_m" : k == 1 ? "left_m" : "right_m") << " \"" << fields[k]
+          << "\" is not a finite number";
         fail(path, number, s.str());
       }
     }
-    if (!x.empty() && !(xv > x.back())) {
+    if (!x.empty() && !(values[0] > x.back())) {
       std::ostringstream s;
       s << "x_m " << fields[0] << " does not increase on " << previous_x << " (line " << previous_line
         << "): x must increase strictly";
       fail(path, number, s.str());
     }
-    x.push_back(xv);
-    r.push_back(rv);
+    x.push_back(values[0]);
+    for (std::size_t k = 1; k < columns; ++k) r[k - 1].push_back(values[k]);
     previous_x = std::string(fields[0]);
     previous_line = number;
   }
   if (in.bad()) fail(path, number, "read error");
-  if (!header) fail(path, std::max(number, 1), "no header row \"x_m,r_m\"");
+  if (columns == 0) fail(path, std::max(number, 1), "no header row \"x_m,r_m\" or \"x_m,left_m,right_m\"");
   if (x.size() < 2) {
     std::ostringstream s;
     s << "a road profile needs at least 2 rows, found " << x.size();
     fail(path, number, s.str());
   }
-  return tabulated_profile(std::move(x), std::move(r));
+  TwoTrackProfile p;
+  p.left = tabulated_profile(x, std::move(r[0]), contact_length);
+  p.right = columns == 2 ? p.left : tabulated_profile(std::move(x), std::move(r[1]), contact_length);
+  return p;
 }
 
 }  // namespace trestle::vbi

@@ -104,15 +104,20 @@ double unit_interval(std::uint64_t bits);
 // A measured profile: x (m, strictly increasing, >= 2 points, finite) and elevation r (m),
 // linear interpolation, constant beyond the ends. slope() is the right derivative: the slope
 // of the segment [x_k, x_k+1) that holds x, 0 before the first point and from the last on.
+// contact_length a > 0: tyre-patch smoothing, the average over [x - a/2, x + a/2], exact (the
+// integral of the piecewise-linear profile), and its slope (r(x + a/2) - r(x - a/2)) / a.
 // Throws std::invalid_argument.
-std::shared_ptr<const RoadProfile> tabulated_profile(std::vector<double> x, std::vector<double> r);
+std::shared_ptr<const RoadProfile> tabulated_profile(std::vector<double> x, std::vector<double> r,
+                                                     double contact_length = 0);
 
-// Reads a CSV file: a header row "x_m,r_m" (the unit in the names is checked, so a file in mm
-// is refused rather than read 1000 times too rough), then rows of two numbers, comma
-// separated. Lines whose first non-blank character is '#' are comments; blank lines are
-// skipped. Throws std::runtime_error "file:line: message" on a malformed line, a wrong header,
-// a non-increasing x, or fewer than 2 rows (at the last line), and "file: cannot open ..." for
-// a file that cannot be read (there is no line to name).
-std::shared_ptr<const RoadProfile> read_profile_csv(const std::string& path);
+// Reads a CSV file: a header row "x_m,r_m" (one profile for both wheel tracks) or
+// "x_m,left_m,right_m" (the unit in the names is checked, so a file in mm is refused rather
+// than read 1000 times too rough), then rows of as many numbers, comma separated. Lines whose
+// first non-blank character is '#' are comments; blank lines are skipped. Each track is a
+// tabulated_profile with the contact_length given. Throws std::runtime_error "file:line:
+// message" on a malformed line, a wrong header, a non-increasing x, or fewer than 2 rows (at
+// the last line), and "file: cannot open ..." for a file that cannot be read (there is no line
+// to name).
+TwoTrackProfile read_profile_csv(const std::string& path, double contact_length = 0);
 
 }  // namespace trestle::vbi

@@ -246,11 +246,17 @@ Schema road_schema() {
   s.add(ParamSpec::real("n_max", "1/m", "iso8608: highest spatial frequency, cycles/m.").defaults_to("10").positive());
   s.add(ParamSpec::integer("n_harmonics", "iso8608: number of harmonics.").defaults_to("1000").at_least(1).at_most(1000000));
   s.add(ParamSpec::real("contact_length", "m", "Tyre-patch smoothing: the profile averaged over this length (0: none).").defaults_to("0").non_negative());
-  s.add(ParamSpec::choice("tracks", {"identical", "independent", "coherent"}, "Left and right wheel tracks.").defaults_to("identical"));
+  s.add(ParamSpec::choice("tracks", {"identical", "independent", "coherent"}, "iso8608: left and right wheel tracks (a csv file gives them by its columns).").defaults_to("identical"));
   s.add(ParamSpec::real("track_width", "m", "coherent: distance between the tracks.").defaults_to("0").non_negative());
   s.add(ParamSpec::real("kappa", "1", "coherent: coherence exp(-kappa n track_width) between the tracks.").defaults_to("1").non_negative());
-  s.add(ParamSpec::text("file", "csv: path of the profile (columns x_m, r_m), relative to this file.").optional());
+  s.add(ParamSpec::text("file", "csv: path of the profile, relative to this file: columns x_m,r_m (both wheel tracks) or x_m,left_m,right_m.").optional());
   return s;
+}
+
+// An option given for a road type that does not use it is a mistake to report, not to ignore.
+void reject_unused(const ParamValues& p, std::initializer_list<const char*> names, const char* type) {
+  for (const char* name : names)
+    if (p.given(name)) throw InputError(p.where(name), std::string(name) + " does not apply to a road of type " + type);
 }
 
 void build_road(const ItemInput& in, Model& model) {
@@ -259,12 +265,19 @@ void build_road(const ItemInput& in, Model& model) {
   auto road = std::make_shared<TwoTrackProfile>();
   try {
     if (type == "smooth") {
+      reject_unused(p, {"class", "seed", "n_min", "n_max", "n_harmonics", "contact_length", "tracks", "track_width", "kappa", "file"},
+                    "smooth");
       road->left = road->right = smooth_road();
     } else if (type == "csv") {
       if (!p.has("file")) throw InputError(in.where, "a csv road needs file");
       const std::string path = input_file_path(input_limits(model), in.where.file, p.text("file"), p.where("file"));
-      road->left = road->right = read_profile_csv(path);
+      if (p.given("tracks"))
+        throw InputError(p.where("tracks"), "a csv road's tracks come from its file: columns x_m,r_m (both tracks) or "
+                                             "x_m,left_m,right_m; tracks applies to iso8608 roads");
+      reject_unused(p, {"class", "seed", "n_min", "n_max", "n_harmonics", "track_width", "kappa"}, "csv");
+      *road = read_profile_csv(path, p.real("contact_length"));
     } else {
+      reject_unused(p, {"file"}, "iso8608");
       IsoRoughnessOptions o;
       o.road_class = p.text("class")[0];
       o.seed = static_cast<std::uint64_t>(p.integer("seed"));

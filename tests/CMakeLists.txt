@@ -60,6 +60,10 @@ set_tests_properties("paraview script renders a run" PROPERTIES SKIP_REGULAR_EXP
 trestle_test(test_seed_lab)
 target_sources(test_seed_lab PRIVATE ${PROJECT_SOURCE_DIR}/apps/trestle/study_runner.cpp)
 target_link_libraries(test_seed_lab PRIVATE trestle::vbi)
+# Same deck and seed, byte-identical files (the wall time aside).
+add_test(NAME "two runs of a rough-road crossing write identical files"
+         COMMAND ${CMAKE_COMMAND} -DTRESTLE=$<TARGET_FILE:trestle> -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/reproducible -P ${CMAKE_CURRENT_SOURCE_DIR}/check_reproducible.cmake)
 # A long trestle transient run stopped by SIGINT and SIGTERM: exit status, summary, whole CSV rows.
 add_test(NAME "an interrupted run writes what it has and exits 130 or 143"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_interrupt.sh $<TARGET_FILE:trestle> ${PROJECT_SOURCE_DIR}

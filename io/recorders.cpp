@@ -27,7 +27,7 @@ void HistoryRecorder::observe(const ResponseView& r) {
 
 std::string HistoryRecorder::write_csv(const std::string& dir) const {
   std::vector<std::string> header{"time_s"};
-  for (const auto& c : channels_) header.push_back(c.name + "_" + c.unit);
+  for (const auto& c : channels_) header.push_back(c.unit.empty() ? c.name : c.name + "_" + c.unit);  // a count has no unit
   CsvWriter w(dir + "/" + name_ + ".csv", header);
   for (const auto& row : rows_) {
     for (double v : row) w.cell(v);

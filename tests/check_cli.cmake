@@ -113,4 +113,22 @@ if(NOT table MATCHES "\n1,0,\"failed: [^\"]*case_001.xml:" OR NOT table MATCHES 
   message(FATAL_ERROR "trestle study: expected case 1 failed (naming its deck) and case 2 ok, got:\n${table}")
 endif()
 
+# 7. A recorder named like one of trestle run's own files: exit code 2, one line at the recorder.
+set(lab "${SOURCE}/examples/seed-lab")
+file(READ "${lab}/lab-crossing.xml" deck)
+string(REPLACE "file=\"lab-plate-model.xml\"" "file=\"${lab}/lab-plate-model.xml\"" deck "${deck}")
+string(REPLACE "file=\"../vehicles/" "file=\"${SOURCE}/examples/vehicles/" deck "${deck}")
+string(REPLACE "<node_history name=\"midspan\"" "<node_history name=\"contact_forces\"" deck "${deck}")
+set(clash "${bad_dir}/trestle-check-cli-${tag}-clash.xml")
+file(WRITE "${clash}" "${deck}")
+run_trestle(run "${clash}")
+file(REMOVE "${clash}")
+if(NOT rc EQUAL 2)
+  message(FATAL_ERROR "trestle run <recorder named contact_forces>: expected exit code 2, got '${rc}'\nstderr:\n${err}")
+endif()
+require_one_line("trestle run <recorder named contact_forces>" "${err}")
+if(NOT err MATCHES "${clash}:[0-9]+:[0-9]+: .*recorder name 'contact_forces' is taken")
+  message(FATAL_ERROR "trestle run <recorder named contact_forces>: expected the recorder's place and name, got:\n${err}")
+endif()
+
 message(STATUS "trestle command line: all checks passed")

@@ -565,6 +565,23 @@ TEST_CASE("a measured road in a deck: two tracks, a tyre patch, and options that
   std::filesystem::remove_all(dir);
 }
 
+TEST_CASE("the DAF's static reference: the crawl's peak is the closed-form one, the deck's loads included") {
+  // A 10 kN force crossing the 10 m beam: at midspan P L^3 / (48 EI). 137 samples put none at
+  // midspan; the refinement between them finds it. A constant 4 kN at midspan adds its own.
+  const double EI = 2e11 * 6.666666666666667e-05, unit = 1000.0 / (48 * EI);
+  for (const bool nodal : {false, true}) {
+    const std::string loads = nodal ? "<nodal_load node=\"10\" fz=\"-4000\"/>\n" : "";
+    const Deck d = vbi_deck(beam(loads + "<moving_force id=\"f\"><axle x=\"0\" force=\"1e4\"/></moving_force>\n"
+                                 "<vehicle id=\"v\" type=\"f\" from=\"0\" to=\"20\" speed=\"3.7\" start=\"-0.3\"/>\n",
+                                 "<transient dt=\"0.001\" duration=\"3\"/><vbi static_samples=\"137\"/>"));
+    const DofMap map(*d.model);
+    const auto peak = crawl_static_peaks(*d.model, map, *d.model->find_extension<VbiProblem>(), transient_settings(d, map, {}),
+                                         {map.equation(10, Dof::uz)});
+    INFO("with the nodal load: " << nodal);
+    CHECK_THAT(peak[0], WithinRel(-(1e4 + (nodal ? 4000 : 0)) * unit, 1e-12));
+  }
+}
+
 TEST_CASE("a quarter car parked at midspan equals the same springs and masses built in the kernel") {
   // The vehicle starts in its static equilibrium on an undeflected beam at rest. In the kernel
   // the body and wheel are point masses on springs attached to midspan node 10, loaded by their

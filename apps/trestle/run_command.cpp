@@ -35,6 +35,12 @@ int run_vbi_command(const std::string& deck_path, const std::string& out_dir, co
 
   auto bridge_recorders = make_recorders(deck, map, rayleigh);
   auto run_histories = vbi::make_run_histories(*problem);
+  // A deck recorder's CSV file must not overwrite one of the run's own (or be overwritten).
+  for (const RecorderSpec& r : deck.recorders)
+    for (const auto& h : run_histories)
+      if (r.name == h->history().name() || r.name == "events" || r.name == "summary")
+        throw InputError(r.where, "recorder name '" + r.name + "' is taken by a file that trestle run writes (" + r.name +
+                                      ".csv or .json); choose another");
   std::vector<StepObserver*> bridge_obs;
   for (auto& r : bridge_recorders) bridge_obs.push_back(r.get());
   std::vector<vbi::VbiObserver*> vbi_obs;
@@ -100,8 +106,7 @@ int run_vbi_command(const std::string& deck_path, const std::string& out_dir, co
     const auto& [rec, k] = channels[i];
     const Peak& p = rec->peaks()[k];
     const double dynamic = statics[i] < 0 ? p.min : p.max;
-    summary.dafs.push_back({rec->name() + ":" + rec->channels()[k].name, dynamic, statics[i],
-                            statics[i] != 0 ? dynamic / statics[i] : 0.0});
+    summary.dafs.push_back({rec->name() + ":" + rec->channels()[k].name, rec->channels()[k].unit, dynamic, statics[i]});
   }
 
   const auto& st = summary.stats;

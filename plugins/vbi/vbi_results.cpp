@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/assembly.hpp"
+#include "core/transient_loads.hpp"
 #include "io/atomic_file.hpp"
 #include "io/csv_writer.hpp"
 #include "solvers/cholmod_factor.hpp"
@@ -89,8 +90,8 @@ std::vector<std::unique_ptr<RunHistory>> make_run_histories(const VbiProblem& pr
   }
   out.push_back(std::make_unique<RunHistory>(
       "iterations", std::vector<std::pair<HistoryRecorder::Channel, RunHistory::Value>>{
-                        {{"iterations", "1", {}}, [](const CoupledRun& r) { return static_cast<double>(r.report().iterations); }},
-                        {{"residual", "1", {}}, [](const CoupledRun& r) { return r.report().residual; }}}));
+                        {{"iterations", "", {}}, [](const CoupledRun& r) { return static_cast<double>(r.report().iterations); }},
+                        {{"residual", "", {}}, [](const CoupledRun& r) { return r.report().residual; }}}));
   return out;
 }
 
@@ -98,26 +99,48 @@ std::vector<double> crawl_static_peaks(const Model& model, const DofMap& map, co
                                        const TransientSettings& s, const std::vector<int>& eqs) {
   CholmodFactor K;
   factor_stiffness(assemble(model, map, MatrixKind::stiffness), map, K);
-  std::vector<double> peak(eqs.size(), 0.0);
-  const int samples = problem.coupling.static_samples;
-  const double t_end = s.t0 + s.dt * static_cast<double>(s.n_steps);
+  const TransientLoads other(model, map, CouplingSettings::gravity);
   Eigen::VectorXd f(static_cast<Eigen::Index>(map.n_free())), u;
   DeckPoint point;
   SparseLoad load;
-  for (int j = 0; j < samples; ++j) {
-    const double t = s.t0 + (t_end - s.t0) * j / (samples - 1);
-    load.clear();
+  // The static displacement at time t: the deck's own loads at t, and every wheel on the deck
+  // pressing with its static load where the run puts it at t.
+  auto static_at = [&](double t) -> const Eigen::VectorXd& {
+    other.evaluate(t, load);
     for (const auto& v : problem.vehicles)
       for (std::size_t k = 0; k < v.model->n_wheels(); ++k) {
         v.wheel_lanes[k]->locate(v.wheel_position(k, t), point);
         add_deck_point_force(map, point, v.model->static_load(k), load);
       }
-    if (load.free_eq.empty()) continue;
     f.setZero();
     load.scatter(f);
     K.solve(f, u);
+    return u;
+  };
+  const int samples = problem.coupling.static_samples;
+  const double t_end = s.t0 + s.dt * static_cast<double>(s.n_steps);
+  const auto instant = [&](int j) { return s.t0 + (t_end - s.t0) * j / (samples - 1); };
+  std::vector<double> peak(eqs.size(), 0.0);
+  std::vector<int> at(eqs.size(), 0);
+  for (int j = 0; j < samples; ++j) {
+    const Eigen::VectorXd& x = static_at(instant(j));
     for (std::size_t i = 0; i < eqs.size(); ++i)
-      if (eqs[i] >= 0 && std::abs(u[eqs[i]]) > std::abs(peak[i])) peak[i] = u[eqs[i]];
+      if (eqs[i] >= 0 && std::abs(x[eqs[i]]) > std::abs(peak[i])) peak[i] = x[eqs[i]], at[i] = j;
+  }
+  // The peak lies within a sample of the best one: golden-section search there, so that it
+  // does not depend on where the samples fall (to 1e-9 of the interval).
+  const double g = (std::sqrt(5.0) - 1) / 2;
+  for (std::size_t i = 0; i < eqs.size(); ++i) {
+    if (eqs[i] < 0 || peak[i] == 0) continue;
+    const auto size = [&](double t) { return std::abs(static_at(t)[eqs[i]]); };
+    double a = instant(std::max(at[i] - 1, 0)), b = instant(std::min(at[i] + 1, samples - 1));
+    double c = b - g * (b - a), d = a + g * (b - a), fc = size(c), fd = size(d);
+    for (int it = 0; it < 45; ++it) {
+      if (fc > fd) b = d, d = c, fd = fc, c = b - g * (b - a), fc = size(c);
+      else a = c, c = d, fc = fd, d = a + g * (b - a), fd = size(d);
+    }
+    const double x = static_at(0.5 * (a + b))[eqs[i]];
+    if (std::abs(x) > std::abs(peak[i])) peak[i] = x;
   }
   return peak;
 }
@@ -137,9 +160,12 @@ std::string summary_markdown(const RunSummary& s, const CoupledRun& run,
     }
   }
   if (!s.dafs.empty()) {
-    o << "\n| bridge displacement | dynamic peak (m) | static crawl peak (m) | DAF |\n|---|---:|---:|---:|\n";
+    o << "\n| bridge displacement | unit | dynamic peak | static crawl peak | DAF |\n|---|---|---:|---:|---:|\n";
     for (const auto& d : s.dafs) {
-      std::snprintf(line, sizeof line, "| %s | %.6g | %.6g | %.4f |\n", d.channel.c_str(), d.dynamic_peak, d.static_peak, d.daf);
+      char daf[32] = "-";  // no static response to compare with
+      if (d.static_peak != 0) std::snprintf(daf, sizeof daf, "%.4f", d.dynamic_peak / d.static_peak);
+      std::snprintf(line, sizeof line, "| %s | %s | %.6g | %.6g | %s |\n", d.channel.c_str(), d.unit.c_str(), d.dynamic_peak,
+                    d.static_peak, daf);
       o << line;
     }
   }
@@ -176,8 +202,11 @@ std::vector<std::string> write_summary(const std::string& dir, const RunSummary&
     j << "\n  ],\n  \"daf\": [";
     first = true;
     for (const auto& d : s.dafs) {
-      j << (first ? "\n" : ",\n") << "    {\"channel\": " << json(d.channel) << ", \"dynamic_peak_m\": " << d.dynamic_peak
-        << ", \"static_peak_m\": " << d.static_peak << ", \"daf\": " << d.daf << "}";
+      j << (first ? "\n" : ",\n") << "    {\"channel\": " << json(d.channel) << ", \"unit\": " << json(d.unit)
+        << ", \"dynamic_peak\": " << d.dynamic_peak << ", \"static_peak\": " << d.static_peak << ", \"daf\": ";
+      if (d.static_peak != 0) j << d.dynamic_peak / d.static_peak;
+      else j << "null";
+      j << "}";
       first = false;
     }
     j << "\n  ],\n  \"wheels\": [";

@@ -31,7 +31,9 @@ class RunHistory final : public VbiObserver {
 std::vector<std::unique_ptr<RunHistory>> make_run_histories(const VbiProblem& problem);
 
 // For each equation: the static displacement of largest magnitude while the vehicles crawl
-// along their paths (their static wheel loads at `samples` positions over the run).
+// along their paths: their static wheel loads (rigid-road shares) where the run puts them, with
+// the deck's own loads of the same instant, at static_samples instants over the run and then
+// refined between the samples around the largest.
 std::vector<double> crawl_static_peaks(const Model& model, const DofMap& map, const VbiProblem& problem,
                                        const TransientSettings& settings, const std::vector<int>& equations);
 
@@ -42,10 +44,11 @@ struct RunSummary {
   CoupledStats stats;
   double dt = 0;
   std::string coupling;
-  // Per bridge displacement channel: the DAF (|dynamic peak| / |static peak|, same sign).
+  // Per bridge displacement channel: the DAF, dynamic_peak / static_peak (the dynamic peak
+  // of the static one's sign); none when static_peak is 0.
   struct Daf {
-    std::string channel;
-    double dynamic_peak, static_peak, daf;
+    std::string channel, unit;
+    double dynamic_peak, static_peak;
   };
   std::vector<Daf> dafs;
 };

@@ -334,6 +334,51 @@ TEST_CASE("every iterative step leaves the bridge in balance with the contact fo
   CHECK(balance.worst < 1e-10);
 }
 
+TEST_CASE("three vehicles on a grillage, a convoy and opposite directions, agree under both couplings") {
+  // The library's 3-axle truck and tractor with semi-trailer in opposite directions on two
+  // lanes, a half car following the truck, on a rough road whose tracks differ: wheels between
+  // the grillage's lines, several vehicles with DOFs on the deck together. Every channel of
+  // either coupling against its own peak.
+  auto vehicle_type = [](const std::string& file, const std::string& tag) {
+    std::ifstream in(test::source_path("examples/vehicles/" + file));
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    return text.substr(text.find("<" + tag), text.find("</fragment>") - text.find("<" + tag));
+  };
+  auto deck = [&](const std::string& coupling) {
+    return vbi_deck(
+        "<trestle version=\"1\"><model>\n<material id=\"c\" E=\"3.45e10\" nu=\"0.2\" density=\"2500\"/>\n"
+        "<section id=\"girder\" A=\"0.6\" Iy=\"0.2\" Iz=\"0.05\" J=\"0.02\"/>\n"
+        "<section id=\"slab\" A=\"0.05\" Iy=\"1e-4\" Iz=\"0.01\" J=\"2e-4\"/>\n"
+        "<grillage id=\"deck\" length=\"30\" width=\"10\" n_lines=\"5\" n_div=\"30\" material=\"c\" "
+        "longitudinal_section=\"girder\" transverse_section=\"slab\"><support x=\"0\" type=\"pin\"/>"
+        "<support x=\"30\" type=\"roller\"/></grillage>\n" +
+        vehicle_type("three-axle-truck.xml", "truck") + vehicle_type("five-axle-tractor-semitrailer.xml", "tractor_semitrailer") +
+        half_car +
+        "<road id=\"r\" type=\"iso8608\" class=\"B\" seed=\"11\" tracks=\"independent\"/>\n"
+        "<vehicle id=\"truck\" type=\"three-axle-truck\" grillage=\"deck\" offset=\"-1.6\" speed=\"20\" start=\"-1\" road=\"r\"/>\n"
+        "<vehicle id=\"car\" type=\"hc\" grillage=\"deck\" offset=\"-1.6\" speed=\"20\" start=\"-12\" road=\"r\"/>\n"
+        "<vehicle id=\"semi\" type=\"five-axle-tractor-semitrailer\" grillage=\"deck\" offset=\"1.7\" speed=\"15\" "
+        "start=\"-1\" direction=\"backward\" road=\"r\"/>\n"
+        "</model><analysis><transient dt=\"0.002\" duration=\"1.5\"/><rayleigh zeta=\"0.02\" mode1=\"1\" mode2=\"3\"/>"
+        "<vbi coupling=\"" + coupling + "\" tolerance=\"1e-10\"/></analysis>"
+        "<recorders><node_history name=\"mid\" node=\"@15,-2.5,0\" dofs=\"uz\"/>"
+        "<node_history name=\"mid_acc\" node=\"@15,2.5,0\" dofs=\"uz\" quantity=\"acceleration\"/></recorders></trestle>");
+  };
+  const auto it = all_channels(deck("iterative")), mono = all_channels(deck("monolithic"));
+  REQUIRE(it.size() == mono.size());
+  CHECK(it.size() == 2 + (6 + 2 + 10) + 2 * (3 + 6) + 1 + 2 * (2 + 2) + 1 + 2 * (5 + 10) + 1);
+  for (std::size_t c = 0; c < it.size(); ++c) {
+    double peak = 0, diff = 0;
+    for (std::size_t i = 0; i < it[c].values.size(); ++i) {
+      peak = std::max(peak, std::abs(mono[c].values[i]));
+      diff = std::max(diff, std::abs(it[c].values[i] - mono[c].values[i]));
+    }
+    INFO(it[c].name << ": peak " << peak << ", largest difference " << diff);
+    CHECK(peak > 0);
+    CHECK(diff <= 1e-6 * peak);
+  }
+}
+
 TEST_CASE("both couplings converge at second order in dt") {
   for (const char* coupling : {"iterative", "monolithic"}) {
     // Second order shows where the motion is smooth and every excited mode is resolved. A load

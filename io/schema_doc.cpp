@@ -20,10 +20,19 @@ std::string escape(std::string s) {
   return out;
 }
 
+// What tells two schemas of one tag apart: a child such as <axle> differs between parents.
+std::string signature(const Schema& s) {
+  std::string key = s.name + "\n" + s.doc;
+  for (const auto& p : s.params) key += "\n" + p.name;
+  return key;
+}
+
 // `plugin`: the file of the plugin that registered the class, or empty for a built-in one.
-void write_schema(std::ostringstream& o, const Schema& s, std::set<std::string>& written, const std::string& plugin = {}) {
-  written.insert(s.name);
-  o << "### `<" << s.name << ">`\n\n" << s.doc << "\n\n";
+// `parent`: for a child element, the element it is in (an <axle> differs from one to another).
+void write_schema(std::ostringstream& o, const Schema& s, std::set<std::string>& written, const std::string& plugin = {},
+                  const std::string& parent = {}) {
+  written.insert(signature(s));
+  o << "### `<" << s.name << ">`" << (parent.empty() ? "" : " in `<" + parent + ">`") << "\n\n" << s.doc << "\n\n";
   if (!plugin.empty()) o << "From the plugin `" << std::filesystem::path(plugin).filename().string() << "`.\n\n";
   if (!s.params.empty()) {
     o << "| attribute | type | required / default | range | unit | description |\n";
@@ -50,7 +59,7 @@ void write_schema(std::ostringstream& o, const Schema& s, std::set<std::string>&
     o << ".\n\n";
   }
   for (const auto& c : s.children)
-    if (!written.count(c.schema->name)) write_schema(o, *c.schema, written);
+    if (!written.count(signature(*c.schema))) write_schema(o, *c.schema, written, {}, s.name);
 }
 
 }  // namespace
@@ -64,7 +73,7 @@ std::string deck_reference_markdown(const Registries& r) {
     << "## Deck structure\n\n";
   std::set<std::string> written;
   for (const Schema& s : deck_structure_schemas(r))
-    if (!written.count(s.name)) write_schema(o, s, written);
+    if (!written.count(signature(s))) write_schema(o, s, written);
   o << "## Model items\n\n";
   // Plugins record their file as the origin of what they register.
   const auto plugin_of = [&](const std::string& origin) {

@@ -260,6 +260,22 @@ std::vector<Channel> all_channels(const Deck& d) {
   return out;
 }
 
+// Each channel of `a` within `tolerance` of `b`'s peak of that channel.
+void check_channels_agree(const std::vector<Channel>& a, const std::vector<Channel>& b, double tolerance) {
+  REQUIRE(a.size() == b.size());
+  for (std::size_t c = 0; c < a.size(); ++c) {
+    REQUIRE(a[c].values.size() == b[c].values.size());
+    double peak = 0, diff = 0;
+    for (std::size_t i = 0; i < a[c].values.size(); ++i) {
+      peak = std::max(peak, std::abs(b[c].values[i]));
+      diff = std::max(diff, std::abs(a[c].values[i] - b[c].values[i]));
+    }
+    INFO(a[c].name << ": peak " << peak << ", largest difference " << diff);
+    CHECK(peak > 0);
+    CHECK(diff <= tolerance * peak);
+  }
+}
+
 TEST_CASE("iterative and monolithic coupling agree on the lab crossing with a rough road, in every response") {
   // The shipped deck at its tolerance, the whole crossing, on a road whose two tracks differ so
   // that the body rolls; each channel is compared against its own peak.
@@ -272,19 +288,8 @@ TEST_CASE("iterative and monolithic coupling agree on the lab crossing with a ro
     return read_deck_text(test::source_path("examples/seed-lab/lab-crossing.xml"), text, registries());
   };
   const auto it = all_channels(deck("iterative")), mono = all_channels(deck("monolithic"));
-  REQUIRE(it.size() == mono.size());
   CHECK(it.size() == 2 + 4 + 2 * 7 + 3);  // midspan u and a, four wheels, seven DOFs and their accelerations, three sensors
-  for (std::size_t c = 0; c < it.size(); ++c) {
-    REQUIRE(it[c].values.size() == mono[c].values.size());
-    double peak = 0, diff = 0;
-    for (std::size_t i = 0; i < it[c].values.size(); ++i) {
-      peak = std::max(peak, std::abs(mono[c].values[i]));
-      diff = std::max(diff, std::abs(it[c].values[i] - mono[c].values[i]));
-    }
-    INFO(it[c].name << ": peak " << peak << ", largest difference " << diff);
-    CHECK(peak > 0);
-    CHECK(diff <= 1e-6 * peak);
-  }
+  check_channels_agree(it, mono, 1e-6);
 }
 
 // Iterations after a step's first bridge solve update the bridge by superposing its kept unit
@@ -326,6 +331,7 @@ TEST_CASE("every iterative step leaves the bridge in balance with the contact fo
   std::vector<VbiObserver*> observers{&balance};
   const CoupledStats stats = run.run({}, observers);
   REQUIRE(stats.total_iterations > 2 * stats.steps);  // most steps iterate past their first solve
+  CHECK(stats.bridge_solves < stats.total_iterations / 2);  // those iterations superposed, not solved
   CHECK(balance.steps == stats.steps);
   // Round-off in the Newmark updates of u and v grows with the steps: 4e-12 after 1.2 s, the
   // same as with a fresh bridge solve each iteration. An error in the superposition would
@@ -358,25 +364,36 @@ TEST_CASE("three vehicles on a grillage, a convoy and opposite directions, agree
         "<vehicle id=\"truck\" type=\"three-axle-truck\" grillage=\"deck\" offset=\"-1.6\" speed=\"20\" start=\"-1\" road=\"r\"/>\n"
         "<vehicle id=\"car\" type=\"hc\" grillage=\"deck\" offset=\"-1.6\" speed=\"20\" start=\"-12\" road=\"r\"/>\n"
         "<vehicle id=\"semi\" type=\"five-axle-tractor-semitrailer\" grillage=\"deck\" offset=\"1.7\" speed=\"15\" "
-        "start=\"-1\" direction=\"backward\" road=\"r\"/>\n"
+        "start=\"-1\" direction=\"backward\" road=\"r\"><sensor name=\"hitch_tractor\" x=\"-2.204615\"/>"
+        "<sensor name=\"hitch_trailer\" x=\"-2.204615\" body=\"trailer\"/><sensor name=\"rear\" x=\"-13\" body=\"trailer\"/>"
+        "</vehicle>\n"
         "</model><analysis><transient dt=\"0.002\" duration=\"1.5\"/><rayleigh zeta=\"0.02\" mode1=\"1\" mode2=\"3\"/>"
         "<vbi coupling=\"" + coupling + "\" tolerance=\"1e-10\"/></analysis>"
         "<recorders><node_history name=\"mid\" node=\"@15,-2.5,0\" dofs=\"uz\"/>"
         "<node_history name=\"mid_acc\" node=\"@15,2.5,0\" dofs=\"uz\" quantity=\"acceleration\"/></recorders></trestle>");
   };
   const auto it = all_channels(deck("iterative")), mono = all_channels(deck("monolithic"));
-  REQUIRE(it.size() == mono.size());
-  CHECK(it.size() == 2 + (6 + 2 + 10) + 2 * (3 + 6) + 1 + 2 * (2 + 2) + 1 + 2 * (5 + 10) + 1);
-  for (std::size_t c = 0; c < it.size(); ++c) {
-    double peak = 0, diff = 0;
-    for (std::size_t i = 0; i < it[c].values.size(); ++i) {
-      peak = std::max(peak, std::abs(mono[c].values[i]));
-      diff = std::max(diff, std::abs(it[c].values[i] - mono[c].values[i]));
-    }
-    INFO(it[c].name << ": peak " << peak << ", largest difference " << diff);
-    CHECK(peak > 0);
-    CHECK(diff <= 1e-6 * peak);
+  // Two deck recorders; 18 wheels; per vehicle its DOFs and their accelerations, and its sensors.
+  CHECK(it.size() == 2 + (6 + 2 + 10) + 2 * (3 + 6) + 1 + 2 * (2 + 2) + 1 + 2 * (5 + 10) + 3);
+  check_channels_agree(it, mono, 1e-6);
+  // The hinge: a sensor at the fifth wheel reads the same on either body.
+  auto channel = [&](const std::string& name) {
+    for (const Channel& c : it)
+      if (c.name == name) return c.values;
+    FAIL("no channel " << name);
+    return std::vector<double>{};
+  };
+  const auto tractor = channel("vehicle_semi:hitch_tractor_az"), trailer = channel("vehicle_semi:hitch_trailer_az"),
+             rear = channel("vehicle_semi:rear_az");
+  double peak = 0, diff = 0, rear_diff = 0;
+  for (std::size_t i = 0; i < tractor.size(); ++i) {
+    peak = std::max(peak, std::abs(tractor[i]));
+    diff = std::max(diff, std::abs(trailer[i] - tractor[i]));
+    rear_diff = std::max(rear_diff, std::abs(rear[i] - tractor[i]));
   }
+  CHECK(peak > 0);
+  CHECK(diff <= 1e-12 * peak);
+  CHECK(rear_diff > 0.1 * peak);
 }
 
 TEST_CASE("both couplings converge at second order in dt") {
@@ -574,8 +591,10 @@ TEST_CASE("speed profiles: constant acceleration, braking to a stop, and speed p
 }
 
 TEST_CASE("a force that brakes to a stop at midspan leaves the beam at the static deflection") {
-  // 4 m/s, braking at 2 m/s^2 from x = 1 m: it stops at x = 5 m after 2 s and stays. Damping
-  // of 5 % takes the free vibration down by exp(-0.05 x 28.7 rad/s x 10 s) ~ 6e-7.
+  // 4 m/s, braking at 2 m/s^2 from x = 1 m: it stops at x = 5 m after 2 s and stays. The
+  // Rayleigh damping gives 4.5 % at the first mode (28.7 rad/s), which takes the vibration
+  // left by the stop (its overshoot is 4 % of the deflection) down by exp(-0.045 x 28.7 x 10)
+  // = 2.5e-6 in the 10 s that follow: 1e-7 of the deflection, well inside 1e-6.
   const Deck d = vbi_deck(beam("<moving_force id=\"f\"><axle x=\"0\" force=\"1e4\"/></moving_force>\n"
                                "<vehicle id=\"v\" type=\"f\" from=\"0\" to=\"20\" speed=\"4\" acceleration=\"-2\" start=\"1\"/>\n",
                                "<transient dt=\"0.005\" duration=\"12\"/><rayleigh zeta=\"0.05\" f1=\"4\" f2=\"40\"/>"));
@@ -890,6 +909,9 @@ TEST_CASE("tractor_semitrailer errors name the place") {
                     Contains("vbi.xml:1:") && Contains("needs axles on both the tractor and the trailer"));
   CHECK_THROWS_WITH(vbi_deck(head + "trailer_x=\"-6\">" + axles + "<axle x=\"-9\" ks=\"6e5\" wheel_mass=\"500\" kt=\"2e6\" body=\"trailer\"/>" + tail),
                     Contains("vbi.xml:1:") && Contains("free to pitch or roll"));
+  CHECK_THROWS_WITH(vbi_deck(beam(half_car + "<vehicle id=\"car\" type=\"hc\" from=\"0\" to=\"20\" speed=\"1\">"
+                                             "<sensor name=\"s\" body=\"trailer\"/></vehicle>\n", "")),
+                    Contains("vbi.xml:") && Contains("its type 'hc' has no trailer"));
 }
 
 TEST_CASE("a time step too long for the wheel hop is reported once per vehicle, with a shorter one") {

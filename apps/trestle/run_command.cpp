@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <set>
 
 #include "core/dof_map.hpp"
 #include "io/deck.hpp"
@@ -36,11 +37,12 @@ int run_vbi_command(const std::string& deck_path, const std::string& out_dir, co
   auto bridge_recorders = make_recorders(deck, map, rayleigh);
   auto run_histories = vbi::make_run_histories(*problem);
   // A deck recorder's CSV file must not overwrite one of the run's own (or be overwritten).
+  std::set<std::string> taken{"events", "summary"};
+  for (const auto& h : run_histories) taken.insert(h->history().name());
   for (const RecorderSpec& r : deck.recorders)
-    for (const auto& h : run_histories)
-      if (r.name == h->history().name() || r.name == "events" || r.name == "summary")
-        throw InputError(r.where, "recorder name '" + r.name + "' is taken by a file that trestle run writes (" + r.name +
-                                      ".csv or .json); choose another");
+    if (taken.count(r.name))
+      throw InputError(r.where, "recorder name '" + r.name + "' is taken by a file that trestle run writes (" + r.name +
+                                    ".csv or .json); choose another");
   std::vector<StepObserver*> bridge_obs;
   for (auto& r : bridge_recorders) bridge_obs.push_back(r.get());
   std::vector<vbi::VbiObserver*> vbi_obs;

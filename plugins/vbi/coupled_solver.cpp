@@ -171,8 +171,10 @@ const Eigen::VectorXd& CoupledRun::influence(int eq) {
     it->second.step = report_.step;
     return it->second.x;
   }
-  if (influence_.size() >= influence_limit_)  // the wheels have moved on from these
-    std::erase_if(influence_, [&](const auto& entry) { return entry.second.step < report_.step; });
+  // The wheels have moved on from those no step used since the last (this step's contacts
+  // may not all have asked for theirs yet).
+  if (influence_.size() >= influence_limit_)
+    std::erase_if(influence_, [&](const auto& entry) { return entry.second.step < report_.step - 1; });
   Eigen::VectorXd e = Eigen::VectorXd::Zero(bridge_->size()), x;
   e[eq] = 1;
   bridge_->solve_effective(e, x);
@@ -201,13 +203,13 @@ void CoupledRun::contact_load(const std::vector<double>& P, Eigen::VectorXd& f) 
     for (std::size_t i = 0; i < contacts_[k].eq.size(); ++i) f[contacts_[k].eq[i]] -= contacts_[k].shape[i] * P[k];
 }
 
-void CoupledRun::vehicle_forces(std::size_t v, const std::vector<double>& P_hat, const std::vector<double>& s,
+bool CoupledRun::vehicle_forces(std::size_t v, const std::vector<double>& P_hat, const std::vector<double>& s,
                                 const std::vector<double>& y, std::vector<double>& P) {
   VehicleRun& run = *vehicles_[v];
   const double w = 1 - settings_.integrator.alpha_f;
   if (!run.integrator) {  // forces and rigid masses: explicit in y
     for (std::size_t k : run.contacts) P[k] = P_hat[k] + s[k] * y[k];
-    return;
+    return true;
   }
   // P_k = P_hat_k + s_k (y_k - a_w,k), a_w = b + w A_inv E P: a small system, re-solved
   // without the wheels that would pull on the deck, and with those that would press on it
@@ -239,13 +241,15 @@ void CoupledRun::vehicle_forces(std::size_t v, const std::vector<double>& P_hat,
         for (std::size_t j : run.contacts) a_w += w * run.A_inv(contacts_[k].dof, contacts_[j].dof) * P[j];
         trial = P_hat[k] + s[k] * (y[k] - a_w);
       }
-      if (active[iu] != (trial > 0)) {
-        active[iu] = trial > 0;
+      // As in solve_monolithic: a wheel leaves under tension and lands under compression.
+      if ((active[iu] && trial < 0) || (!active[iu] && trial > 0)) {
+        active[iu] = !active[iu];
         changed = true;
       }
     }
-    if (!changed) return;
+    if (!changed) return true;
   }
+  return false;  // the set of wheels in contact kept changing
 }
 
 void CoupledRun::solve_iterative(const Eigen::VectorXd& rhs_b, const std::vector<double>& P_hat,
@@ -261,9 +265,10 @@ void CoupledRun::solve_iterative(const Eigen::VectorXd& rhs_b, const std::vector
   const bool coupled = std::any_of(contacts_.begin(), contacts_.end(), [](const Contact& c) { return !c.eq.empty(); });
   // Later iterations change only the contact forces. The bridge is linear, so its new solution
   // is the last one less the kept unit responses times the change: the same iterate as a fresh
-  // solve. That costs about n multiply-adds per contact DOF against about two per factor entry
-  // for a solve, and contiguous vector updates run some three times faster per entry than the
-  // indirect ones of a triangular solve (docs/performance.md): superpose when it is cheaper.
+  // solve. Forming this step's responses costs n vector updates per contact DOF, measured at
+  // 0.22-0.3 ns an entry, against 1.0-1.35 ns per factor entry for a whole solve
+  // (docs/performance.md), so it pays from about contact DOFs x n <= 3 x (factor entries); 2
+  // leaves room for the solves of responses not kept yet.
   std::size_t contact_dofs = 0;
   for (const Contact& c : contacts_) contact_dofs += c.eq.size();
   const bool superpose = static_cast<double>(contact_dofs) * static_cast<double>(bridge_->size()) <=
@@ -271,7 +276,8 @@ void CoupledRun::solve_iterative(const Eigen::VectorXd& rhs_b, const std::vector
   double omega = coupling_.omega;
   report_.converged = false;
   for (int it = 1; it <= coupling_.max_iterations; ++it) {
-    for (std::size_t v = 0; v < vehicles_.size(); ++v) vehicle_forces(v, P_hat, s, y, P_new);
+    bool contacts_settled = true;
+    for (std::size_t v = 0; v < vehicles_.size(); ++v) contacts_settled &= vehicle_forces(v, P_hat, s, y, P_new);
     // Relax the contact forces (Aitken's factor from two successive residuals).
     for (std::size_t k = 0; k < P.size(); ++k) residual[k] = P_new[k] - P[k];
     if (it == 1 || coupling_.relaxation == CouplingSettings::Relaxation::none) {
@@ -308,7 +314,7 @@ void CoupledRun::solve_iterative(const Eigen::VectorXd& rhs_b, const std::vector
     report_.iterations = it;
     u_prev.swap(u);
     deck_acceleration(a_b, y);
-    if (report_.residual <= coupling_.tolerance) {
+    if (report_.residual <= coupling_.tolerance && contacts_settled) {
       report_.converged = true;
       break;
     }

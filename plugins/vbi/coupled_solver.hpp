@@ -19,10 +19,10 @@
 // (solve_iterative says when).
 //
 // Monolithic coupling solves the same discrete equations at once: one bridge solve plus a
-// small dense system in the contact forces. Both keep the bridge's response to a unit force
-// at each contact DOF (one solve per DOF, reused while the wheels roll over it). Lift-off
-// changes the set of equations and is iterated on. At convergence the two give the same
-// result.
+// small dense system in the contact forces. It keeps the bridge's response to a unit force at
+// each contact DOF (one solve per DOF, reused while the wheels roll over it), as the iterative
+// one does when it superposes. Lift-off changes the set of equations and is iterated on. At
+// convergence the two give the same result.
 
 #include <map>
 #include <memory>
@@ -129,7 +129,8 @@ class CoupledRun {
   void solve_monolithic(const Eigen::VectorXd& x0, const std::vector<double>& P_hat, const std::vector<double>& s);
   void solve_iterative(const Eigen::VectorXd& rhs_b, const std::vector<double>& P_hat, const std::vector<double>& s);
   // Contact forces of vehicle v's wheels for bridge contact accelerations y (active-set on lift-off).
-  void vehicle_forces(std::size_t v, const std::vector<double>& P_hat, const std::vector<double>& s,
+  // False if the set of its wheels in contact did not settle.
+  bool vehicle_forces(std::size_t v, const std::vector<double>& P_hat, const std::vector<double>& s,
                       const std::vector<double>& y, std::vector<double>& P);
   void deck_acceleration(const Eigen::VectorXd& a_b, std::vector<double>& y) const;
   const Eigen::VectorXd& influence(int eq);  // A_b^-1 e_eq, cached

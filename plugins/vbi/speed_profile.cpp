@@ -1,5 +1,6 @@
 #include "plugins/vbi/speed_profile.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -42,22 +43,26 @@ SpeedProfile SpeedProfile::through_points(double v0, const std::vector<std::pair
 }
 
 const SpeedProfile::Piece& SpeedProfile::piece_at(double t) const {
-  std::size_t i = 0;
-  while (i + 1 < pieces_.size() && pieces_[i + 1].t0 <= t) ++i;  // a handful of pieces
-  return pieces_[i];
+  const auto after = std::upper_bound(pieces_.begin(), pieces_.end(), t, [](double x, const Piece& p) { return x < p.t0; });
+  return after == pieces_.begin() ? pieces_.front() : *(after - 1);
 }
 
+// Before t = 0 the vehicle is taken to have kept its initial speed.
 double SpeedProfile::distance(double t) const {
   const Piece& p = piece_at(t);
   const double dt = t - p.t0;
+  if (dt < 0) return p.s0 + p.v0 * dt;
   return p.s0 + p.v0 * dt + 0.5 * p.a * dt * dt;
 }
 
 double SpeedProfile::speed(double t) const {
   const Piece& p = piece_at(t);
-  return std::max(0.0, p.v0 + p.a * (t - p.t0));
+  return t < p.t0 ? p.v0 : std::max(0.0, p.v0 + p.a * (t - p.t0));
 }
 
-double SpeedProfile::acceleration(double t) const { return piece_at(t).a; }
+double SpeedProfile::acceleration(double t) const {
+  const Piece& p = piece_at(t);
+  return t < p.t0 ? 0.0 : p.a;
+}
 
 }  // namespace trestle::vbi

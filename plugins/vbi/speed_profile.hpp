@@ -1,7 +1,7 @@
 #pragma once
 // How far a vehicle has travelled along its lane: its speed is piecewise linear in time, each
-// piece at a constant acceleration, and the last piece lasts for ever. A vehicle that brakes
-// to a stop stays stopped; it never drives backwards.
+// piece at a constant acceleration, and the last piece lasts for ever. The speed never goes
+// below zero: braking at a constant rate ends at rest, and a vehicle never drives backwards.
 
 #include <utility>
 #include <vector>

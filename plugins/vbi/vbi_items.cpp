@@ -185,6 +185,7 @@ void build_tractor_semitrailer(const ItemInput& in, Model& model) {
   t.hitch_x = p.real("hitch_x");
   t.pitch_inertia = p.real("trailer_pitch_inertia");
   t.roll_inertia = p.real("trailer_roll_inertia");
+  // VehicleModel checks these too (for types built in code); here the error names the attribute.
   if (!(t.x < t.hitch_x))
     throw InputError(p.where("trailer_x"), "trailer_x = " + metres(t.x) + " must lie behind hitch_x = " + metres(t.hitch_x) +
                                                " (the trailer hangs on its hitch)");
@@ -278,6 +279,9 @@ void build_road(const ItemInput& in, Model& model) {
       *road = read_profile_csv(path, p.real("contact_length"));
     } else {
       reject_unused(p, {"file"}, "iso8608");
+      if (p.text("tracks") != "coherent")
+        for (const char* name : {"track_width", "kappa"})
+          if (p.given(name)) throw InputError(p.where(name), std::string(name) + " applies to tracks=\"coherent\" only");
       IsoRoughnessOptions o;
       o.road_class = p.text("class")[0];
       o.seed = static_cast<std::uint64_t>(p.integer("seed"));
@@ -304,8 +308,11 @@ void build_road(const ItemInput& in, Model& model) {
 std::shared_ptr<Schema> sensor_schema() {
   auto s = std::make_shared<Schema>("sensor", "A point on the vehicle body whose vertical acceleration is recorded.");
   s->add(ParamSpec::text("name", "Name of the channel."));
-  s->add(ParamSpec::real("x", "m", "Ahead of the centre of mass (a tractor's; behind its hitch, the point is on the trailer).").defaults_to("0"));
+  s->add(ParamSpec::real("x", "m", "Ahead of the centre of mass (a tractor's, for either body).").defaults_to("0"));
   s->add(ParamSpec::real("y", "m", "Left of the centre of mass.").defaults_to("0"));
+  s->add(ParamSpec::choice("body", {"tractor", "trailer"}, "The body the point is on: trailer only for a tractor_semitrailer; "
+                                                           "tractor means the vehicle's body.")
+             .defaults_to("tractor"));
   return s;
 }
 
@@ -369,10 +376,10 @@ void build_vehicle(const ItemInput& in, Model& model) {
   if (speed_points.empty()) {
     v.motion = SpeedProfile::constant_acceleration(p.real("speed"), p.real("acceleration"));
   } else {
-    if (p.real("acceleration") != 0)
+    if (p.given("acceleration"))
       throw InputError(p.where("acceleration"), "vehicle '" + v.id + "': give either acceleration or <speed_point>s, not both");
     std::vector<std::pair<double, double>> points;
-    double t_prev = 0;
+    double t_prev = 0;  // SpeedProfile checks the order too; here the error names the point
     for (const ItemInput* sp : speed_points) {
       const double t = sp->params.real("t");
       if (!(t > t_prev))
@@ -412,8 +419,12 @@ void build_vehicle(const ItemInput& in, Model& model) {
     smooth->left = smooth->right = smooth_road();
     v.road = smooth;
   }
-  for (const ItemInput* s : in.children_named("sensor"))
-    v.sensors.push_back({s->params.text("name"), s->params.real("x"), s->params.real("y")});
+  for (const ItemInput* s : in.children_named("sensor")) {
+    const int body = s->params.text("body") == "trailer" ? 1 : 0;
+    if (body == 1 && !v.model->spec().trailer)
+      throw InputError(s->params.where("body"), "vehicle '" + v.id + "': its type '" + v.model->id() + "' has no trailer");
+    v.sensors.push_back({s->params.text("name"), s->params.real("x"), s->params.real("y"), body});
+  }
   prob.vehicles.push_back(std::move(v));
 }
 

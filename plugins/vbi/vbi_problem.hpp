@@ -17,7 +17,8 @@ namespace trestle::vbi {
 
 struct VehicleSensor {
   std::string name;
-  double x = 0, y = 0;  // body point, m from the centre of mass
+  double x = 0, y = 0;  // body point, m from the (tractor's) centre of mass
+  int body = 0;         // 0: the (tractor's) body; 1: the trailer
 };
 
 struct VehiclePlacement {

@@ -83,7 +83,7 @@ std::vector<std::unique_ptr<RunHistory>> make_run_histories(const VbiProblem& pr
     std::vector<VehicleSensor> sensors = v.sensors;
     if (sensors.empty()) sensors.push_back({"cg", 0, 0});
     for (const auto& s : sensors) {
-      const Eigen::RowVectorXd row = m.body_point(s.x, s.y);
+      const Eigen::RowVectorXd row = m.body_point(s.x, s.y, s.body);
       ch.push_back({{s.name + "_az", "m/s^2", {}}, [vi, row](const CoupledRun& r) { return row.dot(r.vehicle_state(vi).a); }});
     }
     out.push_back(std::make_unique<RunHistory>("vehicle_" + v.id, std::move(ch)));
@@ -127,8 +127,8 @@ std::vector<double> crawl_static_peaks(const Model& model, const DofMap& map, co
     for (std::size_t i = 0; i < eqs.size(); ++i)
       if (eqs[i] >= 0 && std::abs(x[eqs[i]]) > std::abs(peak[i])) peak[i] = x[eqs[i]], at[i] = j;
   }
-  // The peak lies within a sample of the best one: golden-section search there, so that it
-  // does not depend on where the samples fall (to 1e-9 of the interval).
+  // The peak lies within a sample of the best one, if the samples single it out:
+  // golden-section search there (to 1e-9 of the interval).
   const double g = (std::sqrt(5.0) - 1) / 2;
   for (std::size_t i = 0; i < eqs.size(); ++i) {
     if (eqs[i] < 0 || peak[i] == 0) continue;
@@ -163,7 +163,7 @@ std::string summary_markdown(const RunSummary& s, const CoupledRun& run,
     o << "\n| bridge displacement | unit | dynamic peak | static crawl peak | DAF |\n|---|---|---:|---:|---:|\n";
     for (const auto& d : s.dafs) {
       char daf[32] = "-";  // no static response to compare with
-      if (d.static_peak != 0) std::snprintf(daf, sizeof daf, "%.4f", d.dynamic_peak / d.static_peak);
+      if (const auto value = d.daf()) std::snprintf(daf, sizeof daf, "%.4f", *value);
       std::snprintf(line, sizeof line, "| %s | %s | %.6g | %.6g | %s |\n", d.channel.c_str(), d.unit.c_str(), d.dynamic_peak,
                     d.static_peak, daf);
       o << line;
@@ -204,7 +204,7 @@ std::vector<std::string> write_summary(const std::string& dir, const RunSummary&
     for (const auto& d : s.dafs) {
       j << (first ? "\n" : ",\n") << "    {\"channel\": " << json(d.channel) << ", \"unit\": " << json(d.unit)
         << ", \"dynamic_peak\": " << d.dynamic_peak << ", \"static_peak\": " << d.static_peak << ", \"daf\": ";
-      if (d.static_peak != 0) j << d.dynamic_peak / d.static_peak;
+      if (const auto value = d.daf()) j << *value;
       else j << "null";
       j << "}";
       first = false;

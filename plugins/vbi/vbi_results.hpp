@@ -5,6 +5,7 @@
 // summary as JSON and Markdown.
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,9 @@ struct RunSummary {
   struct Daf {
     std::string channel, unit;
     double dynamic_peak, static_peak;
+    std::optional<double> daf() const {
+      return static_peak != 0 ? std::optional<double>(dynamic_peak / static_peak) : std::nullopt;
+    }
   };
   std::vector<Daf> dafs;
 };

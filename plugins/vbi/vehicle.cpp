@@ -108,10 +108,6 @@ double VehicleModel::total_mass() const {
   return m;
 }
 
-Eigen::RowVectorXd VehicleModel::body_point(double x, double y) const {
-  return body_point(x, y, spec_.trailer && x < spec_.trailer->hitch_x ? 1 : 0);
-}
-
 Eigen::RowVectorXd VehicleModel::body_point(double x, double y, int body) const {
   Eigen::RowVectorXd r = Eigen::RowVectorXd::Zero(M_.rows());
   if (M_.rows() == 0) return r;

@@ -81,10 +81,9 @@ class VehicleModel {
   double total_mass() const;
   // Names of the DOFs ("bounce", "pitch", "roll", "wheel1", ...).
   const std::vector<std::string>& dof_names() const { return dof_names_; }
-  // Row that gives the vertical motion of body point (x, y) from the DOFs: on the trailer
-  // behind its hitch, on the (tractor's) body elsewhere.
-  Eigen::RowVectorXd body_point(double x, double y) const;
-  Eigen::RowVectorXd body_point(double x, double y, int body) const;
+  // Row that gives the vertical motion of point (x, y) of body 0 (the tractor's, or the only
+  // one) or 1 (the trailer) from the DOFs.
+  Eigen::RowVectorXd body_point(double x, double y, int body = 0) const;
   // Static displacement of the DOFs when the tyres stand on road elevations z_road (one per
   // wheel), the vehicle's own weight being already balanced at z_road = 0.
   Eigen::VectorXd settle(const Eigen::VectorXd& z_road) const;

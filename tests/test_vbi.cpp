@@ -396,6 +396,35 @@ TEST_CASE("three vehicles on a grillage, a convoy and opposite directions, agree
   CHECK(rear_diff > 0.1 * peak);
 }
 
+TEST_CASE("examples/seed-lab/lab-crossing: the midspan deflection peak against the paper's measurement") {
+  // The paper's Table 4 at 1.0 m/s: 8.437 mm measured. examples/seed-lab/README.md quotes
+  // Trestle's peaks to the digits given there (8.455 mm, 0.2 % above the measurement; 2.10 and
+  // 0.78 m/s^2), the static crawl's 8.17 mm and the DAF 1.035: they must stay true.
+  const Deck d = read_deck(test::source_path("examples/seed-lab/lab-crossing.xml"), registries());
+  const auto channels = all_channels(d);
+  auto peak_of = [&](const std::string& name) {
+    for (const Channel& c : channels)
+      if (c.name == name) {
+        double m = 0;
+        for (double v : c.values) m = std::max(m, std::abs(v));
+        return m;
+      }
+    FAIL("no channel " << name);
+    return 0.0;
+  };
+  const double deflection = peak_of("midspan:plate.3.16_uz");
+  CHECK(std::abs(deflection / 8.437e-3 - 1) < 0.0025);
+  CHECK(std::abs(deflection - 8.455e-3) <= 0.0005e-3);
+  CHECK(std::abs(peak_of("midspan_acc:plate.3.16_uz") - 2.10) <= 0.005);
+  CHECK(std::abs(peak_of("vehicle_car:body_az") - 0.78) <= 0.005);
+  const DofMap map(*d.model);
+  const auto static_peak = crawl_static_peaks(*d.model, map, *d.model->find_extension<VbiProblem>(),
+                                              transient_settings(d, map, {}),
+                                              {map.equation(d.model->node_index("@1.5,0,0"), Dof::uz)});
+  CHECK(std::abs(-static_peak[0] - 8.17e-3) <= 0.005e-3);
+  CHECK(std::abs(deflection / -static_peak[0] - 1.035) <= 0.0005);
+}
+
 TEST_CASE("both couplings converge at second order in dt") {
   for (const char* coupling : {"iterative", "monolithic"}) {
     // Second order shows where the motion is smooth and every excited mode is resolved. A load

@@ -673,6 +673,18 @@ TEST_CASE("the DAF's static reference: the crawl's peak is the closed-form one, 
     INFO("with the nodal load: " << nodal);
     CHECK_THAT(peak[0], WithinRel(-(1e4 + (nodal ? 4000 : 0)) * unit, 1e-12));
   }
+  // Two forces, one after the other: the first (10 kN) is at midspan on a sample, the second
+  // (10.001 kN) half-way between two, where the samples read it 0.4 % low. The crawl's peak is
+  // the second's, found between its samples though another sample is larger.
+  const Deck d = vbi_deck(beam("<moving_force id=\"a\"><axle x=\"0\" force=\"1e4\"/></moving_force>\n"
+                               "<moving_force id=\"b\"><axle x=\"0\" force=\"1.0001e4\"/></moving_force>\n"
+                               "<vehicle id=\"first\" type=\"a\" from=\"0\" to=\"20\" speed=\"10\" start=\"0\"/>\n"
+                               "<vehicle id=\"second\" type=\"b\" from=\"0\" to=\"20\" speed=\"10\" start=\"-15.25\"/>\n",
+                               "<transient dt=\"0.001\" duration=\"3\"/><vbi static_samples=\"61\"/>"));
+  const DofMap map(*d.model);
+  const auto peak = crawl_static_peaks(*d.model, map, *d.model->find_extension<VbiProblem>(), transient_settings(d, map, {}),
+                                       {map.equation(10, Dof::uz)});
+  CHECK_THAT(peak[0], WithinRel(-1.0001e4 * unit, 1e-12));
 }
 
 TEST_CASE("a quarter car parked at midspan equals the same springs and masses built in the kernel") {

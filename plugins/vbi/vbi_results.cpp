@@ -120,27 +120,36 @@ std::vector<double> crawl_static_peaks(const Model& model, const DofMap& map, co
   const int samples = problem.coupling.static_samples;
   const double t_end = s.t0 + s.dt * static_cast<double>(s.n_steps);
   const auto instant = [&](int j) { return s.t0 + (t_end - s.t0) * j / (samples - 1); };
-  std::vector<double> peak(eqs.size(), 0.0);
-  std::vector<int> at(eqs.size(), 0);
+  std::vector<std::vector<double>> sampled(eqs.size(), std::vector<double>(static_cast<std::size_t>(samples), 0.0));
   for (int j = 0; j < samples; ++j) {
     const Eigen::VectorXd& x = static_at(instant(j));
     for (std::size_t i = 0; i < eqs.size(); ++i)
-      if (eqs[i] >= 0 && std::abs(x[eqs[i]]) > std::abs(peak[i])) peak[i] = x[eqs[i]], at[i] = j;
+      if (eqs[i] >= 0) sampled[i][static_cast<std::size_t>(j)] = x[eqs[i]];
   }
-  // The peak lies within a sample of the best one, if the samples single it out:
-  // golden-section search there (to 1e-9 of the interval).
+  // Each peak lies within a sample of a sample that is a local extreme of |u|: golden-section
+  // search between its neighbours (to 1e-9 of that interval), for every such sample, so that a
+  // peak between two samples is found wherever it falls.
   const double g = (std::sqrt(5.0) - 1) / 2;
+  std::vector<double> peak(eqs.size(), 0.0);
   for (std::size_t i = 0; i < eqs.size(); ++i) {
-    if (eqs[i] < 0 || peak[i] == 0) continue;
-    const auto size = [&](double t) { return std::abs(static_at(t)[eqs[i]]); };
-    double a = instant(std::max(at[i] - 1, 0)), b = instant(std::min(at[i] + 1, samples - 1));
-    double c = b - g * (b - a), d = a + g * (b - a), fc = size(c), fd = size(d);
-    for (int it = 0; it < 45; ++it) {
-      if (fc > fd) b = d, d = c, fd = fc, c = b - g * (b - a), fc = size(c);
-      else a = c, c = d, fc = fd, d = a + g * (b - a), fd = size(d);
+    if (eqs[i] < 0) continue;
+    const std::vector<double>& u_i = sampled[i];
+    for (int j = 0; j < samples; ++j) {
+      const double here = std::abs(u_i[static_cast<std::size_t>(j)]);
+      if (here > std::abs(peak[i])) peak[i] = u_i[static_cast<std::size_t>(j)];
+      const double before = j > 0 ? std::abs(u_i[static_cast<std::size_t>(j - 1)]) : -1.0;
+      const double after = j + 1 < samples ? std::abs(u_i[static_cast<std::size_t>(j + 1)]) : -1.0;
+      if (here == 0 || here < before || here <= after) continue;  // not a local extreme (ties: the last)
+      const auto size = [&](double t) { return std::abs(static_at(t)[eqs[i]]); };
+      double a = instant(std::max(j - 1, 0)), b = instant(std::min(j + 1, samples - 1));
+      double c = b - g * (b - a), d = a + g * (b - a), fc = size(c), fd = size(d);
+      for (int it = 0; it < 45; ++it) {
+        if (fc > fd) b = d, d = c, fd = fc, c = b - g * (b - a), fc = size(c);
+        else a = c, c = d, fc = fd, d = a + g * (b - a), fd = size(d);
+      }
+      const double x = static_at(0.5 * (a + b))[eqs[i]];
+      if (std::abs(x) > std::abs(peak[i])) peak[i] = x;
     }
-    const double x = static_at(0.5 * (a + b))[eqs[i]];
-    if (std::abs(x) > std::abs(peak[i])) peak[i] = x;
   }
   return peak;
 }

@@ -34,7 +34,7 @@ std::vector<std::unique_ptr<RunHistory>> make_run_histories(const VbiProblem& pr
 // For each equation: the static displacement of largest magnitude while the vehicles crawl
 // along their paths: their static wheel loads (rigid-road shares) where the run puts them, with
 // the deck's own loads of the same instant, at static_samples instants over the run and then
-// refined between the samples around the largest.
+// refined between the samples around each local extreme.
 std::vector<double> crawl_static_peaks(const Model& model, const DofMap& map, const VbiProblem& problem,
                                        const TransientSettings& settings, const std::vector<int>& equations);
 

@@ -63,7 +63,8 @@ CoupledRun::CoupledRun(const Model& model, const DofMap& map, const VbiProblem& 
     throw singular_effective_matrix(map, e.column() >= 0 ? bridge_eqs_.full(e.column()) : -1);
   }
   const auto n = static_cast<std::size_t>(bridge_->size());
-  // The kept unit responses may take 64 MiB; past that, those no wheel used this step go.
+  // The kept unit responses may take 64 MiB; past that, those no wheel used this step or the
+  // last go (influence()).
   influence_limit_ = std::max<std::size_t>(64, (std::size_t{64} << 20) / sizeof(double) / std::max<std::size_t>(1, n));
 
   const auto& p = s.integrator;

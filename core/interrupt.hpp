@@ -1,11 +1,17 @@
 #pragma once
-// A request to stop a run early (SIGINT from Ctrl-C, SIGTERM from a batch system). The
-// handler only records the signal (async-signal-safe); the time loops poll it at the end of
-// each step, stop there, and the commands write what the run has so far.
+// A request to stop a run early (SIGINT from Ctrl-C, SIGTERM from a batch system).
+//
+// A signal is honoured in one of two ways, by what the process is doing when it arrives:
+// - inside an InterruptibleSection (a time loop that polls, and the writing of its results), the
+//   handler only records the signal (async-signal-safe); the loop stops at the end of the step,
+//   and the command writes what the run has so far and exits with 128 + signal;
+// - anywhere else (reading a deck, building, numbering or factoring a model, a static or modal
+//   solve), nothing polls and nothing worth keeping has been computed yet, so the signal ends
+//   the process at once with its default action: the shell sees 128 + signal as well.
 
 namespace trestle {
 
-// Installs handlers for SIGINT and SIGTERM that record the signal. A second signal of the same
+// Installs the handlers for SIGINT and SIGTERM. Inside a section, a second signal of the same
 // kind, while the first is being honoured, ends the process at once (the default action).
 void install_interrupt_handlers();
 // The signal that asked to stop (SIGINT, SIGTERM), or 0.
@@ -15,5 +21,18 @@ void request_interrupt(int signal);
 void clear_interrupt();
 // The exit status of a process stopped by `signal`, as a shell reports it: 128 + signal.
 inline int interrupted_exit_code(int signal) { return 128 + signal; }
+
+// While at least one section is alive (in any thread), signals are recorded for a loop to poll;
+// they end the process otherwise. Open one where a loop starts polling interrupt_signal(), and
+// keep it until the results are written.
+class InterruptibleSection {
+ public:
+  InterruptibleSection();
+  ~InterruptibleSection();
+  InterruptibleSection(const InterruptibleSection&) = delete;
+  InterruptibleSection& operator=(const InterruptibleSection&) = delete;
+};
+// True while a section is alive.
+bool interrupt_is_polled();
 
 }  // namespace trestle

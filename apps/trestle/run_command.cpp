@@ -7,6 +7,7 @@
 #include <set>
 
 #include "core/dof_map.hpp"
+#include "core/interrupt.hpp"
 #include "io/deck.hpp"
 #include "io/recorders.hpp"
 #include "io/transient_setup.hpp"
@@ -79,6 +80,8 @@ int run_vbi_command(const std::string& deck_path, const std::string& out_dir, co
       print_paraview(files, structure_vtk->frames(), plan);
     }
   };
+  // From here a signal stops the run at the end of a step and the results so far are written.
+  const InterruptibleSection interruptible;
   try {
     summary.stats = run.run(bridge_obs, vbi_obs);
   } catch (const SolverError& e) {

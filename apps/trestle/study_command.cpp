@@ -21,6 +21,8 @@ int run_study_command(const std::string& study_path, const std::string& out_dir_
   const auto n_threads = static_cast<std::size_t>(std::clamp<long>(jobs > 0 ? jobs : hw, 1, static_cast<long>(cases.size())));
   std::printf("Study '%s': %zu cases of %s on %zu thread(s)\n", study.name.c_str(), cases.size(), study.deck.c_str(), n_threads);
 
+  // The runner stops taking cases on a signal, and the table says which ran.
+  const InterruptibleSection interruptible;
   const std::vector<CaseOutcome> outcomes = run_study_cases(study, cases, n_threads, registries, true);
   write_study_tables(study, cases, outcomes, out_dir);
   const auto failed = std::count_if(outcomes.begin(), outcomes.end(), [](const CaseOutcome& o) { return !o.ok; });

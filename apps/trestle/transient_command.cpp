@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "core/dof_map.hpp"
+#include "core/interrupt.hpp"
 #include "io/atomic_file.hpp"
 #include "io/deck.hpp"
 #include "io/recorders.hpp"
@@ -109,6 +110,8 @@ int run_transient_command(const std::string& deck_path, const std::string& out_d
     observers.push_back(vtk.get());
   }
 
+  // From here a signal stops the run at the end of a step and the results so far are written.
+  const InterruptibleSection interruptible;
   TransientStats stats;
   try {
     stats = run_transient(*deck.model, map, s, observers);

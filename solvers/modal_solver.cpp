@@ -6,9 +6,11 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "solvers/cholmod_factor.hpp"
+#include "solvers/response_guard.hpp"
 #include "solvers/static_solver.hpp"
 
 namespace trestle {
@@ -85,6 +87,31 @@ void solve_dense(const SparseMatrix& K, const SparseMatrix& M, const DofMap& map
   }
 }
 
+// A mode no structure has. Under its own weight a structure deflects about g / omega^2 in its
+// lowest mode; beyond the divergence bound (1e6 x the model's size) the mass is far too large or
+// the stiffness far too small (a density or E in the wrong units, a near-mechanism), and the
+// period would print as a number of 150 digits. Shapes must be finite after normalisation.
+void check_modes(const Model& model, const DofMap& map, const ModalResult& r) {
+  constexpr double g = 9.81;  // m/s^2
+  const double bound = divergence_bound(model);
+  const std::string advice = "check densities, point masses, E, A and I, and their units";
+  for (Eigen::Index k = 0; k < r.n_modes(); ++k) {
+    const double w2 = r.omega_squared[k];
+    char text[400];
+    if (!std::isfinite(w2) || w2 * bound < g) {
+      std::snprintf(text, sizeof text,
+                    "mode %ld has omega^2 = %.3g rad^2/s^2: the structure's own weight would deflect it about g/omega^2 "
+                    "= %.3g m in this mode, beyond %.3g (1e6 x the model's size); the mass is too large or the stiffness "
+                    "too small: ",
+                    static_cast<long>(k + 1), w2, g / w2, bound);
+      throw SolverError(text + advice);
+    }
+    check_solution(
+        r.shapes.col(k), 0, [&map](Eigen::Index i) { return map.describe(map.free_dof(static_cast<std::size_t>(i))); },
+        "the shape of mode " + std::to_string(k + 1), advice);
+  }
+}
+
 }  // namespace
 
 double ModalResult::frequency_hz(Eigen::Index mode) const {
@@ -129,6 +156,7 @@ ModalResult solve_modal(const Model& model, const DofMap& map, const ModalOption
     const Dof d = map.free_dof(eq).dof;
     if (d == Dof::ux || d == Dof::uy || d == Dof::uz) influence(static_cast<Eigen::Index>(eq), static_cast<int>(d)) = 1.0;
   }
+  check_modes(model, map, r);
   const Eigen::MatrixXd M_influence = M * influence;
   const Eigen::MatrixXd gamma = r.shapes.transpose() * M_influence;  // participation factors
   r.effective_mass = gamma.cwiseProduct(gamma);

@@ -48,6 +48,22 @@ void ResponseGuard::check(const DynamicState& s, long step) const {
                     ": the response diverges (a mechanism under load, or an unstable time step)");
 }
 
+void check_solution(const Eigen::VectorXd& values, double bound, const std::function<std::string(Eigen::Index)>& describe,
+                    const std::string& what, const std::string& advice) {
+  if (std::isfinite(values.sum()) && (bound <= 0 || values.size() == 0 || values.lpNorm<Eigen::Infinity>() <= bound))
+    return;
+  const Eigen::Index bad = first_bad(values, INFINITY);
+  if (bad >= 0)
+    throw SolverError(what + " at " + describe(bad) + " is " + (std::isnan(values[bad]) ? "NaN" : "infinite") + ": " +
+                      advice);
+  Eigen::Index i = 0;
+  values.cwiseAbs().maxCoeff(&i);
+  char text[160];
+  std::snprintf(text, sizeof text, " is %.3g, beyond %.3g (1e6 x the model's size), which no linear structure reaches: ",
+                values[i], bound);
+  throw SolverError(what + " at " + describe(i) + text + advice);
+}
+
 double divergence_bound(const Model& model) {
   if (model.n_nodes() == 0) return 1e6;
   Vec3 lo = model.nodes()[0].x, hi = lo;

@@ -30,6 +30,12 @@ class ResponseGuard {
   std::function<std::string(Eigen::Index)> describe_;
 };
 
+// The same two checks on a solution that is not a time step (a static displacement, a mode):
+// throws SolverError "<what> at <entry> is <value>..." for the first entry that is not finite,
+// or whose magnitude exceeds `bound` (0: no bound), with `advice` on what to check.
+void check_solution(const Eigen::VectorXd& values, double bound, const std::function<std::string(Eigen::Index)>& describe,
+                    const std::string& what, const std::string& advice);
+
 // The displacement no linear structure reaches: 1e6 times the model's size (the diagonal of
 // its nodes' bounding box, at least 1 m). A rotation is held to the same number of radians.
 double divergence_bound(const Model& model);

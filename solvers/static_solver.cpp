@@ -2,6 +2,7 @@
 
 #include "solvers/cholmod_factor.hpp"
 #include "solvers/equation_subset.hpp"
+#include "solvers/response_guard.hpp"
 
 namespace trestle {
 
@@ -34,6 +35,14 @@ StaticResult solve_static(const Model& model, const DofMap& map) {
   r.displacement = factor.solve(assemble_loads(model, map));
   r.reaction = assemble_fixed_free(model, map, MatrixKind::stiffness) * r.displacement -
                assemble_fixed_loads(model, map);
+  // A stiffness too small for the loads (an E or an I in the wrong units, a near-mechanism) or a
+  // load near the largest double gives a displacement no structure has, or one that overflows.
+  const std::string advice = "the stiffness is too small for the loads; check E, A, I and the loads, and their units";
+  check_solution(r.displacement, divergence_bound(model),
+                 [&map](Eigen::Index i) { return map.describe(map.free_dof(static_cast<std::size_t>(i))); },
+                 "the static displacement", advice);
+  check_solution(r.reaction, 0, [&map](Eigen::Index i) { return map.describe(map.fixed_dof(static_cast<std::size_t>(i))); },
+                 "the support reaction", advice);
   return r;
 }
 

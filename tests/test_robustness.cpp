@@ -2,6 +2,7 @@
 // complete, numerical failures named by step, time and quantity, and runs stopped by a signal.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +13,8 @@
 #include "io/csv_writer.hpp"
 #include "io/recorders.hpp"
 #include "io/transient_setup.hpp"
+#include "solvers/modal_solver.hpp"
+#include "solvers/static_solver.hpp"
 #include "test_support.hpp"
 
 using namespace trestle;
@@ -129,6 +132,26 @@ TEST_CASE("an interrupt stops a transient run at the end of the step it arrives 
   CHECK(interrupted_exit_code(SIGTERM) == 143);
 }
 
+TEST_CASE("inside an interruptible section a signal is recorded for the time loop to honour") {
+  // Outside a section the handler ends the process (tests/check_interrupt_reading.sh runs that).
+  install_interrupt_handlers();
+  CHECK_FALSE(interrupt_is_polled());
+  {
+    const InterruptibleSection outer;
+    {
+      const InterruptibleSection inner;  // sections nest, e.g. one per study thread
+      CHECK(interrupt_is_polled());
+    }
+    CHECK(interrupt_is_polled());
+    std::raise(SIGTERM);
+    CHECK(interrupt_signal() == SIGTERM);
+  }
+  CHECK_FALSE(interrupt_is_polled());
+  clear_interrupt();
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+}
+
 TEST_CASE("a load on a DOF that nothing holds is a singular effective matrix, named by node and DOF") {
   // ry of node a has no mass, damping or stiffness, and the moment my loads it.
   std::string text = mass_deck("4", "0", spring, "<transient dt=\"0.001\" n_steps=\"10\"/>");
@@ -137,4 +160,62 @@ TEST_CASE("a load on a DOF that nothing holds is a singular effective matrix, na
   CHECK_THROWS_AS(run(test::deck(text)), ModelError);
   CHECK_THROWS_WITH(run(test::deck(text)), Contains("effective matrix of the time step") &&
                                                Contains("is singular at node 'a' DOF ry") && Contains("fix it or connect it"));
+}
+
+namespace {
+
+// The README's cantilever: 2 m of steel, 1 kN down at its tip.
+std::string cantilever(const std::string& E, const std::string& A, const std::string& Iy, const std::string& fz,
+                       const std::string& density = "7850") {
+  return test::in_model("<material id=\"steel\" E=\"" + E + "\" nu=\"0.3\" density=\"" + density +
+                            "\"/>\n<section id=\"s\" A=\"" + A + "\" Iy=\"" + Iy +
+                            "\"/>\n<node id=\"a\"/> <node id=\"b\" x=\"2\"/>\n"
+                            "<beam2d id=\"ab\" n1=\"a\" n2=\"b\" material=\"steel\" section=\"s\"/>\n"
+                            "<fix node=\"a\" dofs=\"ux uz ry\"/>\n<nodal_load node=\"b\" fz=\"" + fz + "\"/>\n",
+                        2);
+}
+
+StaticResult static_of(const std::string& text) {
+  const Deck d = test::deck(text);
+  const DofMap map(*d.model);
+  return solve_static(*d.model, map);
+}
+
+ModalResult modes_of(const std::string& text) {
+  const Deck d = test::deck(text);
+  const DofMap map(*d.model);
+  ModalOptions o;
+  o.n_modes = 3;
+  return solve_modal(*d.model, map, o);
+}
+
+}  // namespace
+
+TEST_CASE("a static solution that is not finite, or beyond any structure's deflection, is a solver error") {
+  // The sound cantilever: P L^3 / (3 E I) at the tip, so the guard leaves real answers alone.
+  const StaticResult ok = static_of(cantilever("2.1e11", "0.01", "8.3e-6", "-1000"));
+  CHECK(ok.displacement[1] == Approx(-1000.0 * 8 / (3 * 2.1e11 * 8.3e-6)).epsilon(1e-12));
+  // E = 1e-300: K underflows to the smallest doubles and the tip deflection is -inf.
+  CHECK_THROWS_WITH(static_of(cantilever("1e-300", "0.01", "8.3e-6", "-1000")),
+                    Contains("the static displacement at node 'b' DOF uz is infinite") &&
+                        Contains("check E, A, I and the loads"));
+  // A load near the largest double: u is finite (1.5e302 m) but absurd, and the reactions overflow.
+  CHECK_THROWS_WITH(static_of(cantilever("2.1e11", "0.01", "8.3e-6", "-1e308")),
+                    Contains("the static displacement at node 'b' DOF uz is -1.53e+302, beyond 2e+06 (1e6 x the model's size)"));
+  // A tiny section: uz = -1.3e292 m, finite, and no structure's.
+  CHECK_THROWS_WITH(static_of(cantilever("2.1e11", "1e-300", "1e-300", "-1000")),
+                    Contains("the static displacement at node 'b' DOF uz is -1.27e+292"));
+}
+
+TEST_CASE("a mode that no structure has is a solver error, not a period of 150 digits") {
+  // The sound cantilever's first mode against the Euler-Bernoulli value (1.8751^2 / 2 pi) sqrt(EI / m L^4),
+  // within the discretisation error of one element (0.5 %).
+  const ModalResult ok = modes_of(cantilever("2.1e11", "0.01", "8.3e-6", "-1000"));
+  const double m = 7850 * 0.01, L = 2;
+  CHECK(ok.frequency_hz(0) == Approx(1.87510407 * 1.87510407 / (2 * M_PI) * std::sqrt(2.1e11 * 8.3e-6 / (m * L * L * L * L)))
+                                  .epsilon(5e-3));
+  CHECK_THROWS_WITH(modes_of(cantilever("2.1e11", "0.01", "8.3e-6", "-1000", "1e308")),
+                    Contains("mode 1 has omega^2 = ") && Contains("beyond 2e+06 (1e6 x the model's size)") &&
+                        Contains("check densities, point masses, E, A and I"));
+  CHECK_THROWS_WITH(modes_of(cantilever("1e-300", "0.01", "8.3e-6", "-1000")), Contains("mode 1 has omega^2 = "));
 }

@@ -1,6 +1,7 @@
 // The trestle command-line program: check, static, modal, transient, run and schema.
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 
@@ -87,6 +88,30 @@ int run_schema(const std::string& out_file, const Registries& reg) {
   return 0;
 }
 
+// Option values CLI11's own checks would let through or describe badly.
+const CLI::Validator finite_positive(
+    [](std::string& text) -> std::string {
+      char* end = nullptr;
+      const double v = std::strtod(text.c_str(), &end);
+      return end != text.c_str() && *end == '\0' && std::isfinite(v) && v > 0 ? "" : "must be a finite number > 0, not '" + text + "'";
+    },
+    "FINITE > 0");
+const CLI::Validator finite_number(
+    [](std::string& text) -> std::string {
+      char* end = nullptr;
+      const double v = std::strtod(text.c_str(), &end);
+      return end != text.c_str() && *end == '\0' && std::isfinite(v) ? "" : "must be a finite number, not '" + text + "'";
+    },
+    "FINITE");
+const CLI::Validator directory_name(
+    [](std::string& text) -> std::string { return text.empty() ? "must name a directory (it is empty)" : ""; }, "DIR");
+
+// A command line that cannot be honoured: one line prefixed like every other error, status 2.
+int usage_error(const std::string& message) {
+  std::cerr << "trestle: usage error: " << message << "\nRun with --help for more information.\n";
+  return 2;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -101,11 +126,13 @@ int main(int argc, char** argv) {
     if (time_series) {
       c->add_option("--paraview-every", paraview.every, "Write every k-th step (default: the deck's, else at most 250 frames)")
           ->check(CLI::Range(1, 1 << 30));
-      c->add_option("--paraview-window", paraview.window, "Write only steps with T0 <= t <= T1")->expected(2);
+      c->add_option("--paraview-window", paraview.window, "Write only steps with T0 <= t <= T1")
+          ->expected(2)
+          ->check(finite_number);
     }
     if (vehicles)
       c->add_option("--vehicle-exaggeration", paraview.exaggeration, "Factor on the vehicle bodies' drawn motion")
-          ->check(CLI::PositiveNumber);
+          ->check(finite_positive);
   };
   std::vector<std::string> plugins;
   const auto add_plugin_option = [&](CLI::App* sub) {
@@ -147,7 +174,20 @@ int main(int argc, char** argv) {
   schema->add_option("--out", schema_out, "Write to this file instead of standard output");
   for (CLI::App* sub : {check, stat, modal, transient, run, study, schema}) add_plugin_option(sub);
 
-  CLI11_PARSE(cli, argc, argv);
+  for (CLI::App* sub : {stat, modal, transient, run, study})
+    if (CLI::Option* out = sub->get_option_no_throw("--out")) out->check(directory_name);
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return cli.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return cli.exit(e);
+  } catch (const CLI::ParseError& e) {
+    return usage_error(e.what());
+  }
+  if (paraview.window.size() == 2 && paraview.window[0] > paraview.window[1])
+    return usage_error("--paraview-window: T0 = " + CLI::detail::to_string(paraview.window[0]) + " s comes after T1 = " +
+                       CLI::detail::to_string(paraview.window[1]) + " s, so no frame would be written");
   // Ctrl-C or a batch system's SIGTERM stops a transient run at the end of a step, with its
   // results so far written (exit status 130 or 143).
   install_interrupt_handlers();

@@ -1,6 +1,7 @@
 #include "paraview_options.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <iostream>
 
 namespace trestle::app {
@@ -17,6 +18,14 @@ ParaviewPlan plan_paraview(const Deck& deck, const ParaviewOverrides& cli, const
   plan.schedule.t_start = cli.window.size() == 2 ? cli.window[0] : d.t_start;
   plan.schedule.t_end = cli.window.size() == 2 ? cli.window[1] : d.t_end;
   plan.vehicle_exaggeration = cli.exaggeration > 0 ? cli.exaggeration : d.vehicle_exaggeration;
+  // A window that misses the run would leave collections without a frame.
+  const double t_run = static_cast<double>(n_steps) * deck.transient.dt;
+  if (plan.write && n_steps > 0 && (plan.schedule.t_end < 0 || plan.schedule.t_start > t_run)) {
+    char text[200];
+    std::snprintf(text, sizeof text, "the ParaView window %g to %g s lies outside the run (0 to %g s): no frame would be written",
+                  plan.schedule.t_start, plan.schedule.t_end, t_run);
+    throw InputError(cli.window.size() == 2 ? SourceLocation{"--paraview-window", 0, 0} : d.where, text);
+  }
   return plan;
 }
 

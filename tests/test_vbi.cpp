@@ -14,6 +14,7 @@
 #include "core/interrupt.hpp"
 #include "io/recorders.hpp"
 #include "io/transient_setup.hpp"
+#include "plugins/vbi/deck_passage.hpp"
 #include "plugins/vbi/time_step_check.hpp"
 #include "plugins/vbi/vbi_results.hpp"
 #include "solvers/cholmod_factor.hpp"
@@ -1001,4 +1002,30 @@ TEST_CASE("a coupled run that diverges names the step, the time and the bridge D
                                "<transient dt=\"0.001\" duration=\"0.1\"/>"));
   CHECK_THROWS_WITH(run(d), Contains("bridge displacement at node '") && Contains("' DOF ") && Contains(" grew to ") &&
                                 Contains("beyond the divergence bound 1e+07") && Contains("at step 1, t = 0.001 s"));
+}
+
+TEST_CASE("a vehicle that never meets the deck in the run is an input error, and a short passage is counted") {
+  // The 10 m beam, 2 s at dt = 0.01 s: 201 time points.
+  const auto passages = [](const std::string& vehicle) {
+    const Deck d = vbi_deck(beam("<moving_force id=\"f\"><axle x=\"0\" force=\"1e4\"/></moving_force>\n" + vehicle,
+                                 "<transient dt=\"0.01\" duration=\"2\"/>"));
+    return check_deck_passages(*d.model->find_extension<VbiProblem>(), 0.01, 200);
+  };
+  // 10 m/s from x = -5 m: on the deck [0, 10] m from t = 0.5 s to 1.5 s, 101 points.
+  const auto ok = passages("<vehicle id=\"v\" type=\"f\" from=\"0\" to=\"20\" speed=\"10\" start=\"-5\"/>\n");
+  CHECK(ok.at(0).steps_on_deck == 101);
+  CHECK_THAT(ok.at(0).max_step_move, WithinAbs(0.1, 1e-12));
+  // 1e6 m/s from -5 m: 1e4 m a step, over the 10 m deck between the first two points.
+  CHECK_THROWS_WITH(passages("<vehicle id=\"v\" type=\"f\" from=\"0\" to=\"20\" speed=\"1e6\" start=\"-5\"/>\n"),
+                    Contains("vbi.xml:") && Contains("vehicle 'v' has no wheel on the deck at any of the run's 201 time points") &&
+                        Contains("moves up to 10000 m a step"));
+  // At rest on the approach: it never arrives.
+  CHECK_THROWS_WITH(passages("<vehicle id=\"v\" type=\"f\" from=\"0\" to=\"20\" speed=\"0\" start=\"-5\"/>\n"),
+                    Contains("travels from -5 m to -5 m along its lane"));
+  // Parked on the deck: every point sees it.
+  CHECK(passages("<vehicle id=\"v\" type=\"f\" from=\"0\" to=\"20\" speed=\"0\" start=\"5\"/>\n").at(0).steps_on_deck == 201);
+  // 300 m/s from -5.5 m: 3 m a step, on the deck at x = 0.5, 3.5, 6.5 and 9.5 m only.
+  const auto fast = passages("<vehicle id=\"v\" type=\"f\" from=\"0\" to=\"20\" speed=\"300\" start=\"-5.5\"/>\n");
+  CHECK(fast.at(0).steps_on_deck == 4);
+  CHECK_THAT(describe_short_passage(fast.at(0), 0.01), Contains("on the deck at only 4 of the run's time points"));
 }

@@ -12,6 +12,7 @@
 #include "io/recorders.hpp"
 #include "io/transient_setup.hpp"
 #include "io/vtk/structure_series.hpp"
+#include "plugins/vbi/deck_passage.hpp"
 #include "plugins/vbi/time_step_check.hpp"
 #include "plugins/vbi/vbi_results.hpp"
 #include "plugins/vbi/vehicle_series.hpp"
@@ -34,6 +35,9 @@ int run_vbi_command(const std::string& deck_path, const std::string& out_dir, co
   const TransientSettings settings = transient_settings(deck, map, rayleigh);
   for (const vbi::TimeStepAdvice& a : vbi::time_step_advice(*problem, settings.dt))
     std::fprintf(stderr, "trestle: warning: %s\n", vbi::describe(a, settings.dt).c_str());
+  for (const vbi::DeckPassage& p : vbi::check_deck_passages(*problem, settings.dt, settings.n_steps))
+    if (p.steps_on_deck < vbi::min_steps_on_deck)
+      std::fprintf(stderr, "trestle: warning: %s\n", vbi::describe_short_passage(p, settings.dt).c_str());
 
   auto bridge_recorders = make_recorders(deck, map, rayleigh);
   auto run_histories = vbi::make_run_histories(*problem);

@@ -17,6 +17,7 @@
 #include "io/recorders.hpp"
 #include "io/transient_setup.hpp"
 #include "plugins/vbi/coupled_solver.hpp"
+#include "plugins/vbi/deck_passage.hpp"
 #include "plugins/vbi/vbi_results.hpp"
 
 namespace trestle::app {
@@ -77,6 +78,7 @@ std::vector<double> run_case(const StudySpec& study, const std::string& deck_pat
       vbi_obs.push_back(h.get());
       histories[h->history().name()] = &h->history();
     }
+    vbi::check_deck_passages(*problem, settings.dt, settings.n_steps);  // a case that never meets the deck fails
     vbi::CoupledRun run(*deck.model, map, *problem, settings);
     const vbi::CoupledStats st = run.run(bridge_obs, vbi_obs);
     if (st.interrupted_by != 0) throw_interrupted(st.interrupted_by, st.steps, settings);

@@ -131,6 +131,18 @@ if(NOT err MATCHES "${clash}:[0-9]+:[0-9]+: .*recorder name 'contact_forces' is 
   message(FATAL_ERROR "trestle run <recorder named contact_forces>: expected the recorder's place and name, got:\n${err}")
 endif()
 
+# 7b. trestle check applies the same rule, for the command the deck is for: a transient deck
+#     with a recorder named 'peaks' (peaks.csv is trestle transient's own) fails check too.
+file(READ "${SOURCE}/examples/moving-force/beam.xml" deck)
+string(REPLACE "<node_history name=\"midspan_acc\"" "<node_history name=\"peaks\"" deck "${deck}")
+set(clash "${bad_dir}/trestle-check-cli-${tag}-peaks.xml")
+file(WRITE "${clash}" "${deck}")
+run_trestle(check "${clash}")
+file(REMOVE "${clash}")
+if(NOT rc EQUAL 2 OR NOT err MATCHES "${clash}:[0-9]+:[0-9]+: .*recorder name 'peaks' is taken by a file that trestle transient writes")
+  message(FATAL_ERROR "trestle check <recorder named peaks>: expected exit code 2 at the recorder, got '${rc}'\nstderr:\n${err}")
+endif()
+
 # 8. Option values that cannot be honoured: exit code 2 and a line "trestle: usage error: ...",
 #    never CLI11's own codes (105, 106), a silently ignored value or a run that writes nothing.
 function(require_usage_error expected)

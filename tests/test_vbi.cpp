@@ -1029,3 +1029,23 @@ TEST_CASE("a vehicle that never meets the deck in the run is an input error, and
   CHECK(fast.at(0).steps_on_deck == 4);
   CHECK_THAT(describe_short_passage(fast.at(0), 0.01), Contains("on the deck at only 4 of the run's time points"));
 }
+
+TEST_CASE("a measured road that covers only part of the deck is said, per track") {
+  const std::string path = (std::filesystem::temp_directory_path() / "trestle_short_road.csv").string();
+  const auto warnings = [&](const std::string& csv) {
+    std::ofstream(path) << csv;
+    const Deck d = vbi_deck(beam("<road id=\"r\" type=\"csv\" file=\"" + path + "\"/>\n"
+                                 "<moving_force id=\"f\"><axle x=\"0\" force=\"1e4\"/></moving_force>\n"
+                                 "<vehicle id=\"v\" type=\"f\" from=\"0\" to=\"20\" speed=\"10\" start=\"-5\" road=\"r\"/>\n",
+                                 "<transient dt=\"0.01\" duration=\"2\"/>"));
+    return road_coverage_warnings(*d.model->find_extension<VbiProblem>());
+  };
+  // 0.2 m of the 10 m deck: 2 %.
+  const auto short_road = warnings("x_m,r_m\n4.9,0\n5.1,0.01\n");
+  REQUIRE(short_road.size() == 1);
+  CHECK_THAT(short_road[0], Contains("vehicle 'v': its road's left track is given from x = 4.9 to 5.1 m, which covers 2 % "
+                                     "of the deck's 0 to 10 m along its lane"));
+  // From the approach to past the end: nothing to say.
+  CHECK(warnings("x_m,r_m\n-6,0\n12,0.01\n").empty());
+  std::filesystem::remove(path);
+}

@@ -16,6 +16,7 @@
 #include "io/schema_doc.hpp"
 #include "io/vtk/mode_shape_files.hpp"
 #include "paraview_options.hpp"
+#include "recorder_names.hpp"
 #include "reports.hpp"
 #include "plugins/vbi/register_vbi.hpp"
 #include "run_command.hpp"
@@ -43,6 +44,7 @@ void print_written(const std::vector<std::string>& files) {
 int run_check(const std::string& deck_path, const Registries& reg) {
   const Deck deck = read_deck(deck_path, reg);
   const DofMap map(*deck.model);
+  if (deck.transient.given) app::check_recorder_names(deck, app::time_command_of(deck));
   std::cout << deck_path << ": ok\n";
   app::print_model_summary(std::cout, deck, map);
   return 0;

@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
-#include <set>
 
 #include "core/dof_map.hpp"
 #include "core/interrupt.hpp"
@@ -16,6 +15,7 @@
 #include "plugins/vbi/time_step_check.hpp"
 #include "plugins/vbi/vbi_results.hpp"
 #include "plugins/vbi/vehicle_series.hpp"
+#include "recorder_names.hpp"
 #include "reports.hpp"
 #include "run_status.hpp"
 
@@ -38,16 +38,11 @@ int run_vbi_command(const std::string& deck_path, const std::string& out_dir, co
   for (const vbi::DeckPassage& p : vbi::check_deck_passages(*problem, settings.dt, settings.n_steps))
     if (p.steps_on_deck < vbi::min_steps_on_deck)
       std::fprintf(stderr, "trestle: warning: %s\n", vbi::describe_short_passage(p, settings.dt).c_str());
+  for (const std::string& w : vbi::road_coverage_warnings(*problem)) std::fprintf(stderr, "trestle: warning: %s\n", w.c_str());
 
   auto bridge_recorders = make_recorders(deck, map, rayleigh);
+  check_recorder_names(deck, TimeCommand::run);
   auto run_histories = vbi::make_run_histories(*problem);
-  // A deck recorder's CSV file must not overwrite one of the run's own (or be overwritten).
-  std::set<std::string> taken{"events", "summary"};
-  for (const auto& h : run_histories) taken.insert(h->history().name());
-  for (const RecorderSpec& r : deck.recorders)
-    if (taken.count(r.name))
-      throw InputError(r.where, "recorder name '" + r.name + "' is taken by a file that trestle run writes (" + r.name +
-                                    ".csv or .json); choose another");
   std::vector<StepObserver*> bridge_obs;
   for (auto& r : bridge_recorders) bridge_obs.push_back(r.get());
   std::vector<vbi::VbiObserver*> vbi_obs;

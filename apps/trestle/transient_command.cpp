@@ -17,6 +17,7 @@
 #include "io/transient_setup.hpp"
 #include "io/vtk/structure_series.hpp"
 #include "plugins/vbi/vbi_problem.hpp"
+#include "recorder_names.hpp"
 #include "reports.hpp"
 #include "run_status.hpp"
 #include "solvers/transient.hpp"
@@ -95,10 +96,7 @@ int run_transient_command(const std::string& deck_path, const std::string& out_d
   const RayleighDamping rayleigh = resolve_rayleigh(deck, map);
   const TransientSettings s = transient_settings(deck, map, rayleigh);
   auto recorders = make_recorders(deck, map, rayleigh);
-  for (const RecorderSpec& r : deck.recorders)  // peaks.csv and summary.md are the run's own
-    if (r.name == "peaks" || r.name == "summary")
-      throw InputError(r.where, "recorder name '" + r.name + "' is taken by a file that trestle transient writes (" + r.name +
-                                    ".csv or .md); choose another");
+  check_recorder_names(deck, TimeCommand::transient);
   Progress progress(s.n_steps, s.t0 + s.dt * static_cast<double>(s.n_steps));
   std::vector<StepObserver*> observers;
   for (auto& r : recorders) observers.push_back(r.get());

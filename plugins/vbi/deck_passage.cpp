@@ -50,4 +50,29 @@ std::string describe_short_passage(const DeckPassage& p, double dt) {
   return text;
 }
 
+std::vector<std::string> road_coverage_warnings(const VbiProblem& problem) {
+  std::vector<std::string> out;
+  for (const VehiclePlacement& v : problem.vehicles) {
+    if (!v.road) continue;
+    for (int track = 0; track < 2; ++track) {
+      const RoadProfile* profile = track == 0 ? v.road->left.get() : v.road->right.get();
+      double deck = 0;  // the longest deck part among the wheels on this track
+      for (std::size_t k = 0; k < v.wheel_lanes.size(); ++k)
+        if (v.track[k] == track) deck = std::max(deck, v.wheel_lanes[k]->length());
+      if (!profile || deck == 0) continue;
+      const auto [from, to] = profile->given_range();
+      if (from <= 0 && to >= deck) continue;
+      const double covered = std::max(0.0, std::min(to, deck) - std::max(from, 0.0));
+      char text[320];
+      std::snprintf(text, sizeof text,
+                    "vehicle '%s': its road's %s track is given from x = %g to %g m, which covers %.3g %% of the deck's 0 "
+                    "to %g m along its lane; beyond, the profile is held at its end values",
+                    v.id.c_str(), track == 0 ? "left" : "right", from, to, 100 * covered / deck, deck);
+      out.emplace_back(text);
+      if (v.road->left == v.road->right) break;  // one profile for both tracks: one warning
+    }
+  }
+  return out;
+}
+
 }  // namespace trestle::vbi

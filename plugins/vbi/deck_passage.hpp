@@ -29,4 +29,10 @@ std::vector<DeckPassage> check_deck_passages(const VbiProblem& problem, double d
 // "vehicle 'car' is on the deck at only 3 of the run's time points (it moves up to 0.5 m a step); ..."
 std::string describe_short_passage(const DeckPassage& p, double dt);
 
+// One warning per vehicle and wheel track whose road profile is given over less than the deck
+// part of the wheels' lanes, e.g. "vehicle 'car': its road's left track is given from x = 0 to
+// 0.2 m of the deck's 0 to 5 m along its lane (4 %); beyond, it is held at its end values".
+// A short table may be meant (one bump), so it is a warning, not an error.
+std::vector<std::string> road_coverage_warnings(const VbiProblem& problem);
+
 }  // namespace trestle::vbi

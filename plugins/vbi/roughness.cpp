@@ -28,6 +28,7 @@ class Table final : public RoadProfile {
   Table(std::vector<double> x, std::vector<double> r) : x_(std::move(x)), r_(std::move(r)), area_(x_.size(), 0.0) {
     for (std::size_t i = 1; i < x_.size(); ++i) area_[i] = area_[i - 1] + 0.5 * (r_[i - 1] + r_[i]) * (x_[i] - x_[i - 1]);
   }
+  std::pair<double, double> given_range() const override { return {x_.front(), x_.back()}; }
   double elevation(double x) const override {
     if (x <= x_.front()) return r_.front();
     if (x >= x_.back()) return r_.back();
@@ -66,6 +67,7 @@ class PatchAveragedTable final : public RoadProfile {
     return (table_->integral(x + 0.5 * a_) - table_->integral(x - 0.5 * a_)) / a_;
   }
   double slope(double x) const override { return (table_->elevation(x + 0.5 * a_) - table_->elevation(x - 0.5 * a_)) / a_; }
+  std::pair<double, double> given_range() const override { return table_->given_range(); }
 
  private:
   std::shared_ptr<const Table> table_;

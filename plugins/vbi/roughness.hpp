@@ -3,9 +3,11 @@
 // travel distance x, as a smooth road, a random ISO 8608 profile, or a measured table.
 // Lengths in m, wavenumbers n in cycles/m, displacement PSD Gd in m^3 (m^2 per cycle/m).
 
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace trestle::vbi {
@@ -18,6 +20,9 @@ class RoadProfile {
   virtual ~RoadProfile() = default;
   virtual double elevation(double x) const = 0;
   virtual double slope(double x) const = 0;
+  // The stretch of x over which the profile is given; beyond it a measured table holds its end
+  // values. The whole line for a profile defined everywhere.
+  virtual std::pair<double, double> given_range() const { return {-INFINITY, INFINITY}; }
 };
 
 std::shared_ptr<const RoadProfile> smooth_road();  // r = 0

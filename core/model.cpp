@@ -96,13 +96,17 @@ void Model::add_load(NodalLoad load) {
   loads_.push_back(std::move(load));
 }
 
-std::size_t Model::node_at(const Vec3& x, double tol) const {
-  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+std::size_t Model::node_at_from(const Vec3& x, double tol, std::size_t first) const {
+  for (std::size_t i = first; i < nodes_.size(); ++i) {
     const auto& y = nodes_[i].x;
     if (std::abs(x[0] - y[0]) <= tol && std::abs(x[1] - y[1]) <= tol && std::abs(x[2] - y[2]) <= tol)
       return i;
   }
   return npos;
+}
+
+std::size_t Model::node_at(const Vec3& x, double tol) const {
+  return node_at_from(x, tol, 0);
 }
 
 std::size_t Model::node_index(std::string_view ref, const SourceLocation& where) const {
@@ -113,6 +117,10 @@ std::size_t Model::node_index(std::string_view ref, const SourceLocation& where)
     const std::size_t i = node_at(*x);
     if (i == npos)
       throw InputError(where, "no node at coordinates " + std::string(ref.substr(1)) + " (within 1e-6 m)");
+    // Coincident nodes (a hinge, a spring of zero length) make a place that names no one node.
+    if (const std::size_t j = node_at_from(*x, 1e-6, i + 1); j != npos)
+      throw InputError(where, "node reference '" + std::string(ref) + "' is ambiguous: nodes '" + nodes_[i].id + "' and '" +
+                                  nodes_[j].id + "' both lie there (within 1e-6 m); use a node id");
     return i;
   }
   std::string hint = nodes_.empty() ? "no nodes are defined yet"

@@ -124,6 +124,8 @@ class Model {
   }
 
  private:
+  // The first node from index `first` on at coordinates x within tol, or npos.
+  std::size_t node_at_from(const Vec3& x, double tol, std::size_t first) const;
   int dimension_;
   std::vector<Node> nodes_;
   std::map<std::string, std::size_t, std::less<>> node_ids_;

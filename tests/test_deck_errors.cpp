@@ -310,6 +310,13 @@ TEST_CASE("a node reference by coordinates where there is no node") {
 )")),
                  4, 13, {"node reference '@5,0'", "expected \"@x,y,z\""});
   }
+  SECTION("two coincident nodes there: the reference names neither") {
+    expect_error(in_model(lines(R"(
+<node id="a" x="5"/> <node id="hinge" x="5"/>
+<nodal_load node="@5,0,0" fz="-1"/>
+)")),
+                 4, 13, {"node reference '@5,0,0' is ambiguous", "nodes 'a' and 'hinge' both lie there"});
+  }
 }
 
 TEST_CASE("an include of a file that does not exist") {

@@ -12,6 +12,9 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
 option(TRESTLE_BUILD_TESTS "Build the test suite" ON)
 option(TRESTLE_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+# The ParaView tests render pictures with pvbatch and fail where it is missing; scripts/setup.sh
+# turns them off only where libvtk9-dev, which ParaView's Python conflicts with, is the VTK.
+option(TRESTLE_PARAVIEW_TESTS "Test the ParaView scripts with pvbatch (needs paraview, python3-paraview, xvfb)" ON)
 option(TRESTLE_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
 
 include(TrestleDependencies)
@@ -51,3 +54,15 @@ endif()
 if(TRESTLE_BUILD_FUZZERS)
   add_subdirectory(tests/fuzz)
 endif()
+# Last of all install rules: `cmake --install` would end by writing install_manifest.txt into
+# the build tree (CMake 3.25 has no setting for where); it goes into the prefix instead, so that
+# installing from a read-only or shared build changes nothing there.
+install(CODE [[
+  function(file mode path)
+    if(mode STREQUAL "WRITE" AND path MATCHES "/install_manifest[^/]*\\.txt$")
+      get_filename_component(_name "${path}" NAME)
+      set(path "$ENV{DESTDIR}${CMAKE_INSTALL_PREFIX}/share/trestle/${_name}")
+    endif()
+    _file(${mode} "${path}" ${ARGN})
+  endfunction()
+]])

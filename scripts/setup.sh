@@ -1,14 +1,29 @@
 #!/usr/bin/env bash
 # Installs the Debian packages Trestle needs (only those missing), then configures and builds
 # a Release build in build/. Quiet and quick when everything is already in place.
+# VTK comes from ParaView (paraview, paraview-dev and its Python modules python3-paraview), so
+# that the machine can also look at the results; xvfb gives the ParaView tests a display.
+# Where libvtk9-dev is installed without paraview-dev, it is kept (python3-paraview conflicts
+# with it) and Trestle is built against it without the ParaView tests.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"; }
+
 packages=(cmake g++ make libeigen3-dev libsuitesparse-dev libspectra-dev libpugixml-dev
-          libvtk9-dev libcli11-dev catch2 python3-matplotlib)
+          libcli11-dev catch2 python3-matplotlib)
+configure_args=()
+if installed libvtk9-dev && ! installed paraview-dev; then
+  echo "setup: building against libvtk9-dev, which conflicts with ParaView's python3-paraview;" \
+       "the ParaView tests are left out (apt-get remove libvtk9-dev python3-vtk9, then run" \
+       "scripts/setup.sh again in a fresh build folder, to get ParaView)" >&2
+  configure_args+=(-DTRESTLE_PARAVIEW_TESTS=OFF)
+else
+  packages+=(paraview paraview-dev python3-paraview xvfb)
+fi
 missing=()
 for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  installed "$p" || missing+=("$p")
 done
 if [ ${#missing[@]} -gt 0 ]; then
   echo "setup: installing ${missing[*]}"
@@ -20,7 +35,7 @@ fi
 
 build_dir=${TRESTLE_BUILD_DIR:-build}
 if [ ! -f "$build_dir/CMakeCache.txt" ]; then
-  cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release "${configure_args[@]}" >/dev/null
 fi
 # Two cores on the reference machine: more jobs only starve each other.
 log="$build_dir/build.log"

@@ -12,7 +12,8 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-find_package(Trestle 0.1 REQUIRED)
+# Only the components whose libraries the plugin links: neither needs VTK (trestle::vtk would).
+find_package(Trestle 0.1 REQUIRED COMPONENTS core vbi)
 
 # A MODULE library: loaded at run time, never linked. It links the Trestle libraries whose
 # headers it uses and so shares the program's single copy of them.

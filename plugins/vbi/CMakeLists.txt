@@ -3,4 +3,6 @@
 add_library(trestle_vbi SHARED coupled_solver.cpp roughness.cpp speed_profile.cpp time_step_check.cpp vbi_items.cpp vbi_results.cpp vehicle.cpp
   vehicle_series.cpp)
 add_library(trestle::vbi ALIAS trestle_vbi)
-target_link_libraries(trestle_vbi PUBLIC trestle::core trestle::solvers trestle::io trestle::vtk PRIVATE trestle_warnings)
+# The vehicles' ParaView files use trestle::vtk inside; no VTK type is in the plugin's headers,
+# so a plugin built on trestle::vbi needs no VTK.
+target_link_libraries(trestle_vbi PUBLIC trestle::core trestle::solvers trestle::io PRIVATE trestle::vtk trestle_warnings)

@@ -51,11 +51,12 @@ target_compile_definitions(test_plugins PRIVATE
 add_dependencies(test_plugins test_marker_plugin test_clashing_plugin test_wrong_abi_plugin test_no_entry_plugin)
 trestle_test(test_paraview)
 target_link_libraries(test_paraview PRIVATE trestle::vbi trestle::vtk VTK::IOXML pugixml::pugixml)
-# The ParaView script, headless, where pvbatch is installed (skipped otherwise).
-add_test(NAME "paraview script renders a run"
-         COMMAND ${CMAKE_COMMAND} -DTRESTLE=$<TARGET_FILE:trestle> -DSOURCE=${PROJECT_SOURCE_DIR}
-                 -DWORK=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_paraview_script.cmake)
-set_tests_properties("paraview script renders a run" PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:")
+# The ParaView script, headless on a display of its own; fails where pvbatch is missing.
+if(TRESTLE_PARAVIEW_TESTS)
+  add_test(NAME "paraview script renders a run"
+           COMMAND ${CMAKE_COMMAND} -DTRESTLE=$<TARGET_FILE:trestle> -DSOURCE=${PROJECT_SOURCE_DIR}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_paraview_script.cmake)
+endif()
 # The seed paper's conclusions on Trestle's results, through the study runner of the program.
 trestle_test(test_seed_lab)
 target_sources(test_seed_lab PRIVATE ${PROJECT_SOURCE_DIR}/apps/trestle/study_runner.cpp)

@@ -1,17 +1,13 @@
-# Runs examples/paraview/render_run.py headless on a small transient run, when the machine has
-# ParaView's pvbatch (with its Python modules) and xvfb-run; otherwise the test is skipped.
-# Debian 12's python3-paraview conflicts with libvtk9-dev, so a build machine usually skips.
+# Runs examples/paraview/render_run.py with pvbatch on a small transient run, on an X display
+# of its own (examples/paraview/headless.sh). Fails where pvbatch or Xvfb is missing: scripts/setup.sh
+# installs them.
 find_program(PVBATCH pvbatch)
-find_program(XVFB_RUN xvfb-run)
-if(NOT PVBATCH OR NOT XVFB_RUN)
-  message("skipped: pvbatch or xvfb-run not found")
-  return()
+find_program(XVFB Xvfb)
+if(NOT PVBATCH OR NOT XVFB)
+  message(FATAL_ERROR "pvbatch or Xvfb not found: install the Debian packages paraview python3-paraview xvfb "
+                      "(scripts/setup.sh does), or configure with -DTRESTLE_PARAVIEW_TESTS=OFF")
 endif()
-execute_process(COMMAND ${PVBATCH} -c "import paraview.simple" RESULT_VARIABLE has_python OUTPUT_QUIET ERROR_QUIET)
-if(NOT has_python EQUAL 0)
-  message("skipped: pvbatch cannot import paraview.simple (install python3-paraview)")
-  return()
-endif()
+set(HEADLESS ${SOURCE}/examples/paraview/headless.sh)
 
 set(out ${WORK}/render)
 file(REMOVE_RECURSE ${out})
@@ -20,7 +16,7 @@ execute_process(COMMAND ${TRESTLE} transient ${SOURCE}/examples/moving-force/bea
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "trestle transient failed (${rc})")
 endif()
-execute_process(COMMAND ${XVFB_RUN} -a ${PVBATCH} ${SOURCE}/examples/paraview/render_run.py ${out}/paraview
+execute_process(COMMAND ${HEADLESS} ${PVBATCH} ${SOURCE}/examples/paraview/render_run.py ${out}/paraview
                         --screenshot ${out}/shot.png --size 640 360
                 RESULT_VARIABLE rc OUTPUT_VARIABLE log ERROR_VARIABLE log)
 if(NOT rc EQUAL 0 OR NOT EXISTS ${out}/shot.png)

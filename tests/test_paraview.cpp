@@ -12,6 +12,9 @@
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
+#include <Eigen/Dense>
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -184,23 +187,50 @@ TEST_CASE("a tractor with semi-trailer is drawn as two boxes, each moving with i
   // Two boxes of 6 faces and 8 corners, then ten wheel discs of 16 points.
   REQUIRE(truck->GetNumberOfCells() == 12 + 10);
   REQUIRE(truck->GetNumberOfPoints() == 16 + 10 * 16);
-  // The lane runs along x at y = 0 and the vehicle is straight, so a corner's x gives its place
-  // in the vehicle. Between two bottom corners, the height differs by the exaggerated motion of
-  // the box's own body: pitch from rear to front, roll from right to left.
+  // The lane runs along x at y = 0 and the vehicle is straight, so a point's x gives its place
+  // in the vehicle. Each box rides on the deck under its own body's wheels (the plane through
+  // the lowest points of their discs, which stand on the deck) and moves relative to it by the
+  // exaggerated motion of its body: pitch from rear to front, roll from right to left.
   const auto& vm = *d.model->find_extension<vbi::VbiProblem>()->vehicles[0].model;
   const Eigen::VectorXd& u = run.vehicle_state(0).u;
   const double centre_x = run.problem().vehicles[0].wheel_position(0, run.time()) - vm.spec().wheels[0].x;
+  vtkDataArray* wheel_ids = array(truck->GetCellData(), "wheel", 1, 22);
   for (int body = 0; body < 2; ++body) {
+    std::vector<Eigen::Vector3d> lowest;
+    for (vtkIdType cell = 12; cell < 22; ++cell) {
+      const auto k = static_cast<std::size_t>(wheel_ids->GetComponent(cell, 0)) - 1;  // from 1
+      REQUIRE(k < vm.n_wheels());
+      if (vm.spec().wheels[k].body != body) continue;
+      Eigen::Vector3d low(0, 0, 1e300);
+      vtkIdList* ids = truck->GetCell(cell)->GetPointIds();
+      for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i) {
+        double p[3];
+        truck->GetPoint(ids->GetId(i), p);
+        if (p[2] < low[2]) low = Eigen::Vector3d(p[0] - centre_x, p[1], p[2]);
+      }
+      lowest.push_back(low);
+    }
+    REQUIRE(lowest.size() >= 3);
+    Eigen::MatrixXd A(static_cast<Eigen::Index>(lowest.size()), 3);
+    Eigen::VectorXd z(A.rows());
+    for (Eigen::Index i = 0; i < A.rows(); ++i) {
+      A.row(i) << 1.0, lowest[static_cast<std::size_t>(i)][0], lowest[static_cast<std::size_t>(i)][1];
+      z[i] = lowest[static_cast<std::size_t>(i)][2];
+    }
+    const Eigen::Vector3d plane = A.colPivHouseholderQr().solve(z);
+    auto deck = [&](const double* p) { return plane[0] + plane[1] * (p[0] - centre_x) + plane[2] * p[1]; };
+    auto drawn = [&](const double* p) {
+      return deck(p) + exaggeration * (vm.body_point(p[0] - centre_x, p[1], body).dot(u) - deck(p));
+    };
     double rear[3], front[3], left[3];
     truck->GetPoint(8 * body, rear);       // corner 0: rear, right, bottom
     truck->GetPoint(8 * body + 1, front);  // corner 1: front, right, bottom
     truck->GetPoint(8 * body + 2, left);   // corner 2: rear, left, bottom
     const double x_rear = rear[0] - centre_x, x_front = front[0] - centre_x;
-    auto motion = [&](const double* p) { return exaggeration * vm.body_point(p[0] - centre_x, p[1], body).dot(u); };
     INFO("body " << body << " from x = " << x_rear << " to " << x_front);
-    CHECK(std::abs(motion(front) - motion(rear)) > 1e-3);
-    CHECK_THAT(front[2] - rear[2], WithinAbs(motion(front) - motion(rear), 1e-12));
-    CHECK_THAT(left[2] - rear[2], WithinAbs(motion(left) - motion(rear), 1e-12));
+    CHECK(std::abs(drawn(front) - drawn(rear)) > 1e-3);
+    CHECK_THAT(front[2] - rear[2], WithinAbs(drawn(front) - drawn(rear), 1e-9));
+    CHECK_THAT(left[2] - rear[2], WithinAbs(drawn(left) - drawn(rear), 1e-9));
     if (body == 0) CHECK(x_front > vm.spec().wheels[0].x);       // ahead of the steer axle
     if (body == 1) CHECK(x_front > vm.spec().trailer->hitch_x);  // over the fifth wheel
     if (body == 1) CHECK(x_rear < vm.spec().wheels.back().x);     // behind the last axle
@@ -302,4 +332,177 @@ TEST_CASE("mode shapes for ParaView: every shape, the frequencies, and an animat
   CHECK(scale > 0);
   CHECK_THAT(quarter->GetPointData()->GetArray("displacement")->GetComponent(static_cast<vtkIdType>(mid), 2),
              WithinRel(scale * r.shapes(mid_uz, 0), 1e-12));
+}
+
+TEST_CASE("the envelope of a run holds each node's extreme displacements and peak accelerations over every step") {
+  // The plate under the crossing force, with histories of two nodes in every direction; the
+  // frames cover only 0.1-0.4 s, the envelope every step of the 0.5 s.
+  std::string text = plate_crossing;
+  text.replace(text.find("</recorders>"), 12,
+               "<node_history name=\"mid_u\" node=\"@1.5,0,0\" dofs=\"ux uy uz\"/>"
+               "<node_history name=\"mid_a\" node=\"@1.5,0,0\" dofs=\"ux uy uz\" quantity=\"acceleration\"/>"
+               "<node_history name=\"edge_u\" node=\"@0.6,0.4,0\" dofs=\"ux uy uz\"/>"
+               "<node_history name=\"edge_a\" node=\"@0.6,0.4,0\" dofs=\"ux uy uz\" quantity=\"acceleration\"/>"
+               "</recorders>");
+  const Deck d = test::deck(text.c_str());
+  const DofMap map(*d.model);
+  const TransientSettings s = transient_settings(d, map, {});
+  auto recorders = make_recorders(d, map, {});
+  const std::string dir = fresh_dir("envelope");
+  StructureSeries vtk(*d.model, map, dir, FrameSchedule{25, 0.1, 0.4});
+  std::vector<StepObserver*> obs{&vtk};
+  for (auto& r : recorders) obs.push_back(r.get());
+  run_transient(*d.model, map, s, obs);
+  const auto paths = vtk.finish();
+  CHECK(std::find(paths.begin(), paths.end(), dir + "/envelope.vtu") != paths.end());
+  CHECK(std::find(paths.begin(), paths.end(), dir + "/envelope_deck_plate.vtu") != paths.end());
+
+  const auto envelope = read_vtu(dir + "/envelope.vtu");
+  const auto n = static_cast<vtkIdType>(d.model->n_nodes());
+  vtkDataArray* hi = array(envelope->GetPointData(), "displacement_max", 3, n);
+  vtkDataArray* lo = array(envelope->GetPointData(), "displacement_min", 3, n);
+  vtkDataArray* acc = array(envelope->GetPointData(), "acceleration_peak", 3, n);
+  for (const auto& [node_ref, first] : {std::pair{"@1.5,0,0", 2}, std::pair{"@0.6,0.4,0", 4}}) {
+    const auto node = static_cast<vtkIdType>(d.model->node_index(node_ref));
+    const auto& u_rows = recorders[static_cast<std::size_t>(first)]->rows();
+    const auto& a_rows = recorders[static_cast<std::size_t>(first) + 1]->rows();
+    REQUIRE(u_rows.size() == static_cast<std::size_t>(s.n_steps) + 1);  // every step, from t = 0
+    for (int c = 0; c < 3; ++c) {
+      double u_max = -1e300, u_min = 1e300, a_peak = 0;
+      for (const auto& row : u_rows) u_max = std::max(u_max, row[1 + c]), u_min = std::min(u_min, row[1 + c]);
+      for (const auto& row : a_rows) a_peak = std::max(a_peak, std::abs(row[1 + c]));
+      INFO(node_ref << " component " << c);
+      CHECK(hi->GetComponent(node, c) == u_max);
+      CHECK(lo->GetComponent(node, c) == u_min);
+      CHECK(acc->GetComponent(node, c) == a_peak);
+    }
+    CHECK(lo->GetComponent(node, 2) < -1e-4);  // the deck did deflect there
+    CHECK(acc->GetComponent(node, 2) > 0);
+  }
+  // The deck surface carries the same values on the same nodes.
+  const auto surface = read_vtu(dir + "/envelope_deck_plate.vtu");
+  const DeckGrid& grid = d.model->deck_grid("plate");
+  const auto stations = static_cast<vtkIdType>(grid.stations.size());
+  vtkDataArray* surface_lo = array(surface->GetPointData(), "displacement_min", 3, 5 * stations);
+  for (vtkIdType st = 0; st < stations; ++st) {
+    const auto node = static_cast<vtkIdType>(grid.node[2][static_cast<std::size_t>(st)]);
+    CHECK(surface_lo->GetComponent(2 * stations + st, 2) == lo->GetComponent(node, 2));
+  }
+}
+
+TEST_CASE("under exaggeration the vehicle body rides on the exaggerated deck, never through it") {
+  // The lab crossing as examples/paraview/README.md draws it: deck warped 20 times by the
+  // renderer (the vehicles lifted by 19 times their deck_deflection), body motion exaggerated 20
+  // times. The body's bottom is drawn 2 R above the deck under its wheels, so it must stay
+  // between R and 3 R above the plane through the warped wheels' lowest points (the body's own
+  // motion relative to the deck is a fraction of a millimetre, 20 times that is far below R).
+  std::ifstream in(test::source_path("examples/seed-lab/lab-crossing.xml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  const Deck d = read_deck_text(test::source_path("examples/seed-lab/lab-crossing.xml"), text.str(), registries());
+  const DofMap map(*d.model);
+  const TransientSettings s = transient_settings(d, map, resolve_rayleigh(d, map));
+  const std::string dir = fresh_dir("exaggerated");
+  const double exaggeration = 20, warp = 20;
+  vbi::VehicleSeries vehicles(dir, FrameSchedule{40}, exaggeration);
+  vbi::VbiObserver* vbi_obs[] = {&vehicles};
+  vbi::CoupledRun run(*d.model, map, *d.model->find_extension<vbi::VbiProblem>(), s);
+  run.run({}, vbi_obs);
+  vehicles.finish();
+  const auto& vm = *run.problem().vehicles[0].model;
+  const double R = vbi::drawn_wheel_radius(vm);
+  const auto frames = collection(dir + "/vehicles.pvd");
+  REQUIRE(frames.size() > 20);
+  double deepest_deck = 0;
+  for (const auto& [t, file] : frames) {
+    const auto car = read_vtp(file);
+    REQUIRE(car->GetNumberOfCells() == 10);
+    vtkDataArray* lift = array(car->GetPointData(), "deck_deflection", 3, car->GetNumberOfPoints());
+    vtkDataArray* wheel = array(car->GetCellData(), "wheel", 1, 10);
+    auto warped = [&](vtkIdType i) {
+      double p[3];
+      car->GetPoint(i, p);
+      return Eigen::Vector3d(p[0], p[1], p[2] + (warp - 1) * lift->GetComponent(i, 2));
+    };
+    Eigen::MatrixXd A(4, 3);
+    Eigen::VectorXd z(4);
+    for (vtkIdType w = 0; w < 4; ++w) {
+      CHECK(wheel->GetComponent(6 + w, 0) == w + 1);  // wheels from 1, as in the CSV files
+      Eigen::Vector3d low(0, 0, 1e300);
+      vtkIdList* ids = car->GetCell(6 + w)->GetPointIds();
+      for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i)
+        if (warped(ids->GetId(i))[2] < low[2]) low = warped(ids->GetId(i));
+      A.row(w) << 1.0, low[0], low[1];
+      z[w] = low[2];
+      deepest_deck = std::min(deepest_deck, low[2]);
+    }
+    CHECK(wheel->GetComponent(0, 0) == 0);  // the body
+    const Eigen::Vector3d plane = A.colPivHouseholderQr().solve(z);
+    for (vtkIdType corner = 0; corner < 4; ++corner) {  // the bottom corners
+      const Eigen::Vector3d p = warped(corner);
+      const double clearance = p[2] - (plane[0] + plane[1] * p[0] + plane[2] * p[1]);
+      INFO("t = " << t << " s, corner " << corner);
+      CHECK(clearance > R);
+      CHECK(clearance < 3 * R);
+    }
+  }
+  CHECK(deepest_deck < -0.1);  // the warped deck sagged by more than 10 cm: a real test of the body
+
+  // The road: the approach up to the plate's start (x = 0) under the first frame's vehicle,
+  // the exit from its end (x = 3 m) under the last frame's, flat at the lane's level (z = 0).
+  const auto road = read_vtp(dir + "/road.vtp");
+  REQUIRE(road->GetNumberOfCells() == 2);
+  auto x_range = [](vtkPolyData* data, vtkIdType cell) {
+    double b[6];
+    data->GetCell(cell)->GetBounds(b);
+    return std::array<double, 6>{b[0], b[1], b[2], b[3], b[4], b[5]};
+  };
+  const auto approach = x_range(road, 0), exit = x_range(road, 1);
+  double first[6], last[6];
+  read_vtp(frames.front().second)->GetBounds(first);
+  read_vtp(frames.back().second)->GetBounds(last);
+  CHECK_THAT(approach[1], WithinAbs(0.0, 1e-12));
+  CHECK(approach[0] <= first[0]);
+  CHECK_THAT(exit[0], WithinAbs(3.0, 1e-12));
+  CHECK(exit[1] >= last[1]);
+  for (const auto& b : {approach, exit}) {
+    CHECK(b[2] <= first[2]);
+    CHECK(b[3] >= first[3]);
+    CHECK(b[4] == 0.0);
+    CHECK(b[5] == 0.0);
+  }
+  // At t = 0 every wheel is on the approach, standing on the road.
+  CHECK_THAT(first[4], WithinAbs(0.0, 1e-12));
+}
+
+TEST_CASE("without exaggeration the body is drawn where its DOFs put it") {
+  std::ifstream in(test::source_path("examples/seed-lab/lab-crossing.xml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string deck_text = text.str();
+  deck_text.replace(deck_text.find("duration=\"4.5\""), 14, "duration=\"1.2\"");
+  const Deck lab = read_deck_text(test::source_path("examples/seed-lab/lab-crossing.xml"), deck_text, registries());
+  const DofMap map(*lab.model);
+  const TransientSettings s = transient_settings(lab, map, resolve_rayleigh(lab, map));
+  const std::string dir = fresh_dir("unexaggerated");
+  vbi::VehicleSeries vehicles(dir, FrameSchedule{1, 1.2 - 1e-6, 2});  // the last step only
+  vbi::VbiObserver* vbi_obs[] = {&vehicles};
+  vbi::CoupledRun run(*lab.model, map, *lab.model->find_extension<vbi::VbiProblem>(), s);
+  run.run({}, vbi_obs);
+  vehicles.finish();
+  const auto frames = collection(dir + "/vehicles.pvd");
+  REQUIRE(frames.size() == 1);
+  REQUIRE(frames[0].first == Approx(run.time()));
+  const auto car = read_vtp(frames[0].second);
+  const auto& p = run.problem().vehicles[0];
+  const auto& vm = *p.model;
+  const double R = vbi::drawn_wheel_radius(vm);
+  // The lane runs along +x at y = 0; the body's frame has its origin at the centre of mass.
+  const double centre_x = p.wheel_position(0, run.time()) - vm.spec().wheels[0].x;
+  const double lane_z = p.wheel_lanes[0]->position(p.wheel_position(0, run.time()))[2];
+  for (vtkIdType corner = 0; corner < 4; ++corner) {
+    double q[3];
+    car->GetPoint(corner, q);
+    CHECK_THAT(q[2], WithinAbs(lane_z + 2 * R + vm.body_point(q[0] - centre_x, q[1]).dot(run.vehicle_state(0).u), 1e-12));
+  }
 }

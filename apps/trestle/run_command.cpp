@@ -75,7 +75,7 @@ int run_vbi_command(const std::string& deck_path, const std::string& out_dir, co
     }
     if (structure_vtk) {
       std::vector<std::string> files = structure_vtk->finish();
-      files.push_back(vehicle_vtk->finish());
+      for (const std::string& f : vehicle_vtk->finish()) files.push_back(f);
       print_paraview(files, structure_vtk->frames(), plan);
     }
   };

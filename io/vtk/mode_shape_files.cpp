@@ -2,6 +2,7 @@
 
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
+#include <vtkIntArray.h>
 #include <vtkPointData.h>
 
 #include <cmath>
@@ -51,7 +52,22 @@ std::vector<std::string> write_mode_shape_files(const std::string& dir, const Mo
   auto scale_array = vtkSmartPointer<vtkDoubleArray>::New();
   scale_array->SetName("shape_scale");  // displacement = shape_scale * sin(phase) * mass-normalised shape
   scale_array->SetNumberOfTuples(1);
-  frame.structure()->GetFieldData()->AddArray(scale_array);
+  // Which mode a frame shows, for a label: mode (from 1) and frequency_hz.
+  auto mode_array = vtkSmartPointer<vtkIntArray>::New();
+  mode_array->SetName("mode");
+  mode_array->SetNumberOfTuples(1);
+  auto frequency_array = vtkSmartPointer<vtkDoubleArray>::New();
+  frequency_array->SetName("frequency_hz");
+  frequency_array->SetNumberOfTuples(1);
+  std::vector<PvdSeries> surfaces;
+  std::vector<vtkDataSet*> frame_data{frame.structure()};
+  for (const auto& [id, surface] : frame.surfaces()) {
+    surfaces.emplace_back(dir, "modes_deck_" + id, "vtu");
+    frame_data.push_back(surface);
+  }
+  for (vtkDataSet* data : frame_data)
+    for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{scale_array, mode_array, frequency_array})
+      data->GetFieldData()->AddArray(a);
   PvdSeries animation(dir, "modes_animation", "vtu");
   const double size = model_size(model);
   for (Eigen::Index k = 0; k < result.n_modes(); ++k) {
@@ -59,14 +75,21 @@ std::vector<std::string> write_mode_shape_files(const std::string& dir, const Mo
     const double peak = largest_translation(map, shape);
     const double scale = peak > 0 ? 0.05 * size / peak : 1.0;
     scale_array->SetValue(0, scale);
+    mode_array->SetValue(0, static_cast<int>(k + 1));
+    frequency_array->SetValue(0, result.frequency_hz(k));
     for (int j = 0; j < mode_animation_frames; ++j) {
       const double phase = 2 * std::numbers::pi * j / mode_animation_frames;
       const double s = scale * std::sin(phase);
+      const double t = static_cast<double>(k + 1) + static_cast<double>(j) / mode_animation_frames;
       frame.set_node_vectors("displacement", [&](int eq) { return s * shape[eq]; }, true);
-      animation.write(frame.structure(), static_cast<double>(k + 1) + static_cast<double>(j) / mode_animation_frames);
+      frame.update_surfaces();
+      animation.write(frame.structure(), t);
+      for (std::size_t g = 0; g < surfaces.size(); ++g) surfaces[g].write(frame.surfaces()[g].second, t);
     }
   }
-  return {modes, animation.write_collection()};
+  std::vector<std::string> paths{modes, animation.write_collection()};
+  for (const auto& series : surfaces) paths.push_back(series.write_collection());
+  return paths;
 }
 
 }  // namespace trestle

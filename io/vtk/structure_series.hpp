@@ -1,12 +1,14 @@
 #pragma once
 // A step observer that writes the structure (and each grillage's deck surface) for ParaView:
 // one .vtu a written step with displacement, rotation, velocity and acceleration at the nodes
-// and the beams' end forces, and one .pvd a series with the simulated times.
+// and the beams' end forces, and one .pvd a series with the simulated times; and, over every
+// step, the run's envelope (io/vtk/envelope_file.hpp).
 
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "io/vtk/envelope_file.hpp"
 #include "io/vtk/pvd_collection.hpp"
 #include "io/vtk/structure_grid.hpp"
 #include "solvers/transient.hpp"
@@ -18,7 +20,7 @@ class StructureSeries final : public StepObserver {
   // Writes into DIR (structure.pvd, deck_ID.pvd and their folders).
   StructureSeries(const Model& model, const DofMap& map, const std::string& dir, FrameSchedule schedule);
   void observe(const ResponseView& response) override;
-  // Writes the collections; returns their paths.
+  // Writes the collections and the envelope; returns their paths.
   std::vector<std::string> finish();
   std::size_t frames() const { return structure_.size(); }
 
@@ -27,6 +29,7 @@ class StructureSeries final : public StepObserver {
   FrameSchedule schedule_;
   PvdSeries structure_;
   std::vector<PvdSeries> surfaces_;
+  EnvelopeFile envelope_;
 };
 
 }  // namespace trestle

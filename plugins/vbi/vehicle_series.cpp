@@ -11,6 +11,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkStringArray.h>
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -63,6 +64,34 @@ struct Frame {
   }
 };
 
+// z = a + b (x - x_m) + c (y - y_m) through the wheels of one body (all for body -1), by least
+// squares; the minimum-norm solution gives a level line across a single axle and a constant for
+// a single wheel.
+struct DeckPlane {
+  double a = 0, b = 0, c = 0, xm = 0, ym = 0;
+  double operator()(double x, double y) const { return a + b * (x - xm) + c * (y - ym); }
+  static DeckPlane fit(const std::vector<Eigen::Vector2d>& xy, const std::vector<double>& z, const std::vector<int>& body,
+                       int which) {
+    std::vector<std::size_t> rows;
+    for (std::size_t k = 0; k < xy.size(); ++k)
+      if (which < 0 || body[k] == which) rows.push_back(k);
+    DeckPlane p;
+    if (rows.empty()) return p;
+    for (std::size_t k : rows) p.xm += xy[k][0], p.ym += xy[k][1];
+    p.xm /= static_cast<double>(rows.size()), p.ym /= static_cast<double>(rows.size());
+    Eigen::MatrixXd A(static_cast<Eigen::Index>(rows.size()), 3);
+    Eigen::VectorXd rhs(A.rows());
+    for (Eigen::Index i = 0; i < A.rows(); ++i) {
+      const std::size_t k = rows[static_cast<std::size_t>(i)];
+      A.row(i) << 1.0, xy[k][0] - p.xm, xy[k][1] - p.ym;
+      rhs[i] = z[k];
+    }
+    const Eigen::Vector3d abc = A.completeOrthogonalDecomposition().solve(rhs);
+    p.a = abc[0], p.b = abc[1], p.c = abc[2];
+    return p;
+  }
+};
+
 }  // namespace
 
 double drawn_wheel_radius(const VehicleModel& vehicle) {
@@ -71,7 +100,7 @@ double drawn_wheel_radius(const VehicleModel& vehicle) {
 }
 
 VehicleSeries::VehicleSeries(const std::string& dir, FrameSchedule schedule, double body_exaggeration)
-    : schedule_(schedule), exaggeration_(body_exaggeration), series_(dir, "vehicles", "vtp") {}
+    : schedule_(schedule), exaggeration_(body_exaggeration), series_(dir, "vehicles", "vtp"), dir_(dir) {}
 
 void VehicleSeries::observe(const CoupledRun& run) {
   if (!schedule_.due(run.report().step, run.time())) return;
@@ -83,6 +112,7 @@ void VehicleSeries::observe(const CoupledRun& run) {
   auto ids = vtkSmartPointer<vtkStringArray>::New();
   ids->SetName("vehicle_ids");
   std::size_t first_contact = 0;
+  roads_.resize(run.problem().vehicles.size());
   for (std::size_t v = 0; v < run.problem().vehicles.size(); ++v) {
     const VehiclePlacement& p = run.problem().vehicles[v];
     const VehicleModel& vm = *p.model;
@@ -101,29 +131,44 @@ void VehicleSeries::observe(const CoupledRun& run) {
     const Extent e = extent(vm);
     const double overhang = 0.25 * std::max(e.x1 - e.x0, 0.2), half_width = std::max(0.8 * e.y, 0.5 * R);
     const double bottom = 2 * R, top = bottom + 0.6 * half_width;
-    double mean_deflection = 0, mean_road = 0;  // a vehicle without DOFs rides on its contacts
+    // The deck under each body: planes through its wheels' contact points, in the vehicle's
+    // axes, of the deck deflection alone and of the deflection plus the road.
+    std::vector<Eigen::Vector2d> wheel_xy;
+    std::vector<double> deflections, elevations;
+    std::vector<int> wheel_body;
     for (std::size_t k = 0; k < vm.n_wheels(); ++k) {
-      mean_deflection += deck_deflection(run.contacts()[first_contact + k], ub);
-      mean_road += run.contacts()[first_contact + k].road;
+      const Contact& c = run.contacts()[first_contact + k];
+      wheel_xy.emplace_back(vm.spec().wheels[k].x, vm.spec().wheels[k].y);
+      wheel_body.push_back(vm.spec().wheels[k].body);
+      deflections.push_back(deck_deflection(c, ub));
+      elevations.push_back(deflections.back() + c.road);
     }
-    mean_deflection /= static_cast<double>(std::max<std::size_t>(1, vm.n_wheels()));
-    mean_road /= static_cast<double>(std::max<std::size_t>(1, vm.n_wheels()));
+    const int n_bodies = vm.spec().trailer ? 2 : 1;
+    std::vector<DeckPlane> deflection_plane, elevation_plane;
+    for (int body = 0; body < n_bodies; ++body) {
+      deflection_plane.push_back(DeckPlane::fit(wheel_xy, deflections, wheel_body, n_bodies > 1 ? body : -1));
+      elevation_plane.push_back(DeckPlane::fit(wheel_xy, elevations, wheel_body, n_bodies > 1 ? body : -1));
+    }
 
-    // Body: a box from x0 to x1 whose corners move with the body's bounce, pitch and roll
-    // (exaggerated); a tractor and its trailer are a box each.
+    // Body: a box from x0 to x1 whose corners ride on the deck under the body and move with
+    // the body's bounce, pitch and roll relative to it, exaggerated (DOFs are measured from the
+    // static equilibrium on a flat road, so they hold the deck's deflection too: exaggerating
+    // them whole would sink the body through an exaggerated deck). A tractor and its trailer
+    // are a box each.
     auto box = [&](double x0, double x1, int body) {
       const vtkIdType base = f.points->GetNumberOfPoints();
       for (int corner = 0; corner < 8; ++corner) {
         const double x = (corner & 1) ? x1 : x0;
         const double y = (corner & 2) ? half_width : -half_width;
         const double h = (corner & 4) ? top : bottom;
-        const double dz = vm.n_dofs() > 0 ? exaggeration_ * vm.body_point(x, y, body).dot(uv) : mean_deflection + mean_road;
+        const double deck = elevation_plane[body](x, y);
+        const double motion = vm.n_dofs() > 0 ? vm.body_point(x, y, body).dot(uv) - deck : 0.0;
         const Eigen::Vector2d xy = centre + x * fwd + y * left;
-        f.point(xy[0], xy[1], z_ref + h + dz, mean_deflection);
+        f.point(xy[0], xy[1], z_ref + h + deck + exaggeration_ * motion, deflection_plane[body](x, y));
       }
       const int faces[6][4] = {{0, 1, 3, 2}, {4, 6, 7, 5}, {0, 4, 5, 1}, {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 5, 7, 3}};
       for (const auto& face : faces)
-        f.cell({base + face[0], base + face[1], base + face[2], base + face[3]}, 0, static_cast<int>(v), -1, 0.0, -1);
+        f.cell({base + face[0], base + face[1], base + face[2], base + face[3]}, 0, static_cast<int>(v), 0, 0.0, -1);
     };
     if (const auto& trailer = vm.spec().trailer) {
       double tractor_rear = trailer->hitch_x, trailer_rear = trailer->hitch_x;
@@ -135,6 +180,15 @@ void VehicleSeries::observe(const CoupledRun& run) {
       box(trailer_rear - overhang, trailer->hitch_x + overhang, 1);
     } else {
       box(e.x0 - overhang, e.x1 + overhang, 0);
+    }
+    // The road under the drawn vehicle (the trailer's overhang is within the wheels' and boxes' reach).
+    RoadStrip& road = roads_[v];
+    road.lane = p.wheel_lanes[0];
+    road.offset = p.backward ? w0.y : -w0.y;  // in the lane's left, which a backward vehicle has on its right
+    road.half_width = std::max(e.y, half_width) + R;
+    for (const double x : {e.x0 - overhang - R, e.x1 + overhang + R}) {
+      const double s_lane = s0 + (p.backward ? -1.0 : 1.0) * (x - w0.x);
+      road.s_lo = std::min(road.s_lo, s_lane), road.s_hi = std::max(road.s_hi, s_lane);
     }
 
     // Wheels: discs in the vertical plane of travel, standing on the deck unless lifted off.
@@ -152,7 +206,7 @@ void VehicleSeries::observe(const CoupledRun& run) {
         const Eigen::Vector2d xy = Eigen::Vector2d(at[0], at[1]) + R * std::cos(phi) * fwd;
         disc.push_back(f.point(xy[0], xy[1], zc + R * std::sin(phi), deflection));
       }
-      f.cell(disc, 1, static_cast<int>(v), static_cast<int>(k), c.force, c.in_contact ? 1 : 0);
+      f.cell(disc, 1, static_cast<int>(v), static_cast<int>(k) + 1, c.force, c.in_contact ? 1 : 0);
     }
     first_contact += vm.n_wheels();
   }
@@ -174,6 +228,41 @@ void VehicleSeries::observe(const CoupledRun& run) {
   scale->InsertNextValue(exaggeration_);
   data->GetFieldData()->AddArray(scale);
   series_.write(data, t);
+}
+
+std::vector<std::string> VehicleSeries::finish() const {
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  auto quads = vtkSmartPointer<vtkCellArray>::New();
+  for (const RoadStrip& r : roads_) {
+    if (!r.lane || r.s_lo >= r.s_hi) continue;
+    const double L = r.lane->length();
+    // The lane's position is extended straight beyond its ends, so each stretch is one quad.
+    auto quad = [&](double s_a, double s_b) {
+      if (s_b <= s_a) return;
+      std::vector<vtkIdType> ids;
+      for (const double s_here : {s_a, s_b}) {
+        const double s_near = s_here < L ? s_here : s_here - 0.01;
+        const Vec3 a = r.lane->position(s_near), b = r.lane->position(s_near + 0.01), at = r.lane->position(s_here);
+        Eigen::Vector2d left(-(b[1] - a[1]), b[0] - a[0]);
+        left.normalize();
+        for (const double side : {-1.0, 1.0}) {
+          const Eigen::Vector2d xy = Eigen::Vector2d(at[0], at[1]) + (r.offset + side * r.half_width) * left;
+          ids.push_back(points->InsertNextPoint(xy[0], xy[1], at[2]));
+        }
+      }
+      const vtkIdType cell[4] = {ids[0], ids[1], ids[3], ids[2]};
+      quads->InsertNextCell(4, cell);
+    };
+    quad(r.s_lo, std::min(r.s_hi, 0.0));  // approach
+    quad(std::max(r.s_lo, L), r.s_hi);     // exit
+  }
+  auto road = vtkSmartPointer<vtkPolyData>::New();
+  road->SetPoints(points);
+  road->SetPolys(quads);
+  const std::string road_path = dir_ + "/road.vtp";
+  write_vtk_xml(road, road_path);
+  return {series_.write_collection(), road_path};
 }
 
 }  // namespace trestle::vbi

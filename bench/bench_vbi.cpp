@@ -8,6 +8,7 @@
 //   build/bench/bench_vbi --lab    the lab crossing alone, fastest of 10 runs
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -53,6 +54,7 @@ struct Timing {
   double iterations;
   long solves;
   double peak;
+  double cpu = 0;  // process CPU time (user + system) of the coupled run, s: less sensitive than wall to a loaded machine
 };
 
 struct Peak final : StepObserver {
@@ -83,9 +85,12 @@ Timing run_vbi(const std::string& name, const std::string& text, const Registrie
     vbi_obs.push_back(vehicles.get());
   }
   vbi::CoupledRun run(*d.model, map, *d.model->find_extension<vbi::VbiProblem>(), s);
+  const std::clock_t cpu0 = std::clock();
   const auto st = run.run(obs, vbi_obs);
+  const double cpu = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   if (vtk_every > 0) std::filesystem::remove_all(dir);
-  return {st.wall_seconds, static_cast<double>(st.total_iterations) / static_cast<double>(st.steps), st.bridge_solves, peak.min};
+  return {st.wall_seconds, static_cast<double>(st.total_iterations) / static_cast<double>(st.steps), st.bridge_solves, peak.min,
+          cpu};
 }
 
 Timing run_bridge_alone(const std::string& name, const std::string& text, const Registries& reg, const std::string& node) {
@@ -167,12 +172,23 @@ int main(int argc, char** argv) {
   print("bridge alone, axle loads as forces", alone, 2500);
   std::printf("  monolithic / bridge alone: %.2f\n", mono.wall / alone.wall);
 
-  // ParaView output on the same run: its cost against the run without it.
+  // ParaView output on the same run: its cost against the run without it, and a frame's cost.
+  // Every step also updates the envelope (io/vtk/envelope_file.hpp): "every 100000" is the
+  // envelope with a single frame.
   std::printf("\nParaView output on the highway case (monolithic; structure, deck surface and vehicles):\n");
-  for (const int every : {10, 1}) {
+  const Timing mono_cpu = best_of_3([&] { return run_vbi("highway.xml", monolithic, reg, mid); });
+  for (const int every : {100000, 10, 1}) {
     const Timing t = best_of_3([&] { return run_vbi("highway.xml", monolithic, reg, mid, every); });
-    std::printf("  every %2d steps (%4d frames)            %8.3f s  +%.0f %% over the run without output\n", every,
-                2500 / every + 1, t.wall, 100 * (t.wall - mono.wall) / mono.wall);
+    const int frames = 2500 / every + 1;
+    std::printf("  every %6d steps (%4d frames)  wall %7.3f s (+%.0f %%), %.2f ms a frame; CPU %7.3f s, %.2f ms a frame\n",
+                every, frames, t.wall, 100 * (t.wall - mono.wall) / mono.wall, 1e3 * (t.wall - mono.wall) / frames, t.cpu,
+                1e3 * (t.cpu - mono_cpu.cpu) / frames);
   }
+  std::printf("\nParaView output on the lab crossing (monolithic), every step (4,501 frames):\n");
+  const Timing lab_none = best_of_3([&] { return run_vbi(lab_path, lab_mono, reg, "@1.5,0,0"); });
+  const Timing lab_all = best_of_3([&] { return run_vbi(lab_path, lab_mono, reg, "@1.5,0,0", 1); });
+  std::printf("  wall %.3f s against %.3f s without output: %.2f ms a frame; CPU %.3f s against %.3f s: %.2f ms a frame\n",
+              lab_all.wall, lab_none.wall, 1e3 * (lab_all.wall - lab_none.wall) / 4501, lab_all.cpu, lab_none.cpu,
+              1e3 * (lab_all.cpu - lab_none.cpu) / 4501);
   return 0;
 }

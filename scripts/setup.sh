@@ -19,7 +19,9 @@ if installed libvtk9-dev && ! installed paraview-dev; then
        "scripts/setup.sh again in a fresh build folder, to get ParaView)" >&2
   configure_args+=(-DTRESTLE_PARAVIEW_TESTS=OFF)
 else
-  packages+=(paraview paraview-dev python3-paraview xvfb)
+  # ParaView's VTK configuration looks for these with the modules Trestle uses (expat and lzma
+  # for IOXML, zlib), and paraview-dev does not depend on them (libvtk9-dev does).
+  packages+=(paraview paraview-dev python3-paraview xvfb libexpat1-dev liblzma-dev zlib1g-dev)
 fi
 missing=()
 for p in "${packages[@]}"; do

@@ -4,7 +4,9 @@
 # Debian 12's ParaView renders through X only (--force-offscreen-rendering aborts), and
 # `xvfb-run -a` guesses a display number that another X server may take first. Here Xvfb picks
 # a free display itself (-displayfd: it claims the display's lock file, then reports it), so
-# two runs at once, or another X server, cannot collide. The server stops with the command.
+# two runs at once, or another X server, cannot collide. -noreset: by default the server resets
+# when its last client disconnects, and pvbatch's first connection (its display test) closing
+# made the next one fail now and then ("bad X server connection"). The server stops with the command.
 set -euo pipefail
 if [ $# -eq 0 ]; then
   echo "usage: headless.sh COMMAND [ARGS...]" >&2
@@ -18,7 +20,7 @@ cleanup() {
   rm -rf "$tmp"
 }
 trap cleanup EXIT
-Xvfb -displayfd 3 -screen 0 1920x1080x24 -nolisten tcp 3>"$tmp/display" 2>"$tmp/xvfb.log" &
+Xvfb -displayfd 3 -screen 0 1920x1080x24 -nolisten tcp -noreset 3>"$tmp/display" 2>"$tmp/xvfb.log" &
 xvfb_pid=$!
 for _ in $(seq 1 200); do  # up to 20 s for the server to start
   [ -s "$tmp/display" ] && break

@@ -21,7 +21,7 @@ What it draws, by default:
   displacement over the run, warped and coloured like a frame;
 - every picture has the time (or mode) and the warp factors written on it;
 - the camera looks obliquely, z up, from the -y side and a little from the start, framing the
-  deck (--view side: nearly level, from -y);
+  deck and a fifth of its length beyond each end (--view side: nearly level, from -y);
 --screenshot saves one picture at --time (default: the frame of the largest deflection);
 --frames saves one PNG a written step (frame_NNNN.png), printing its progress; --state saves a
 ParaView state file: `paraview --state=FILE.pvsm` opens the same view in the GUI in one step.
@@ -118,14 +118,13 @@ def bounds_of(sources):
     return b
 
 
-def place_camera(view, b, kind, road):
-    """z up, framing the deck's bounds b (and up to a fifth of its length of road each side)."""
+def place_camera(view, b, kind):
+    """z up, framing the deck's bounds b with a fifth of its length more at each end (where a
+    run draws the approach and exit road)."""
     length = max(b[1] - b[0], 1e-9)
-    if road:
-        rb = road.GetDataInformation().GetBounds()
-        if rb[0] < rb[1]:
-            b = [max(min(b[0], rb[0]), b[0] - 0.2 * length), min(max(b[1], rb[1]), b[1] + 0.2 * length)] + list(b[2:])
-    centre = [(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2]
+    b = [b[0] - 0.2 * length, b[1] + 0.2 * length] + list(b[2:])
+    # Aimed a little right of the middle, so that the deck sits a little left, clear of the legend.
+    centre = [(b[0] + b[1]) / 2 + 0.06 * (b[1] - b[0]), (b[2] + b[3]) / 2, (b[4] + b[5]) / 2]
     if kind == "side":
         direction = [0.0, -1.0, 0.21]  # about 12 degrees above level
     else:
@@ -263,7 +262,7 @@ def main():
     scene.UpdateAnimationUsingDataTimeSteps()
     scene.PlayMode = "Snap To TimeSteps"
     Render(view)  # the first render resets the camera: place it afterwards
-    place_camera(view, b, args.view, road)
+    place_camera(view, b, args.view)
     Render(view)
 
     if args.frames:

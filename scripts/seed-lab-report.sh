@@ -6,7 +6,9 @@
 #   scripts/seed-lab-report.sh [--runs DIR] [--out DIR] [--report-only]
 #
 #   --runs DIR      where the analyses write their CSVs (default out/seed-lab/report)
-#   --out DIR       where the report goes (default docs/validation: seed-lab.md, seed-lab/*.png)
+#   --out DIR       where the report goes: seed-lab.md, seed-lab/*.png (default
+#                   out/validation; `--out docs/validation` regenerates the committed
+#                   report, which tests/check_seed_lab_report.sh holds to what the code makes)
 #   --report-only   skip the analyses and rebuild the report from an earlier --runs DIR
 #
 # Relative paths are taken from the repository root.
@@ -17,14 +19,14 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 runs=out/seed-lab/report
-out=docs/validation
+out=out/validation
 report_only=0
 while [[ $# -gt 0 ]]; do
     case "$1" in
         --runs) runs="$2"; shift 2 ;;
         --out) out="$2"; shift 2 ;;
         --report-only) report_only=1; shift ;;
-        -h|--help) sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+        -h|--help) sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
         *) echo "seed-lab-report.sh: unknown argument '$1' (try --help)" >&2; exit 2 ;;
     esac
 done

@@ -69,6 +69,9 @@ add_test(NAME "two runs of a rough-road crossing write identical files"
 add_test(NAME "an interrupted run writes what it has and exits 130 or 143"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_interrupt.sh $<TARGET_FILE:trestle> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/interrupt)
+add_test(NAME "the committed seed-lab report is what the code makes now"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_seed_lab_report.sh $<TARGET_FILE:trestle> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/seed_lab_report)
 add_test(NAME "a signal while a deck is read or built ends the process at once"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_interrupt_reading.sh $<TARGET_FILE:trestle>
                  ${CMAKE_CURRENT_BINARY_DIR}/interrupt_reading)

@@ -54,8 +54,12 @@ Schema section_schema() {
   s.add(ParamSpec::text("id", "Unique name of the section."));
   s.add(ParamSpec::real("A", "m^2", "Area.").positive());
   s.add(ParamSpec::real("Iy", "m^4", "Second moment about local y: bending in the local x-z plane (vertical for a horizontal member).").positive());
-  s.add(ParamSpec::real("Iz", "m^4", "Second moment about local z: bending in the local x-y plane (3D only).").defaults_to("0").non_negative());
-  s.add(ParamSpec::real("J", "m^4", "Torsion constant (3D only).").defaults_to("0").non_negative());
+  s.add(ParamSpec::real("Iz", "m^4", "Second moment about local z: bending in the local x-y plane (3D only). The default 0 suits beam2d; "
+                                     "frame3d members (and a grillage's) need Iz > 0.").defaults_to("0").non_negative());
+  s.add(ParamSpec::real("J", "m^4", "Torsion constant (3D only; frame3d members need J > 0).").defaults_to("0").non_negative());
+  s.add(ParamSpec::real("Ip", "m^4", "Polar second moment for the torsional (rotary) mass of frame3d members, rho Ip per length; "
+                                     "default Iy + Iz (the polar moment of the area; some programs use J instead).")
+            .optional().positive());
   s.add(ParamSpec::real("Asy", "m^2", "Shear area along local y; 0 ignores shear deformation.").defaults_to("0").non_negative());
   s.add(ParamSpec::real("Asz", "m^2", "Shear area along local z; 0 ignores shear deformation.").defaults_to("0").non_negative());
   return s;
@@ -63,8 +67,8 @@ Schema section_schema() {
 
 void build_section(const ItemInput& in, Model& model) {
   const auto& p = in.params;
-  model.add_section({p.text("id"), p.real("A"), p.real("Iy"), p.real("Iz"), p.real("J"),
-                     p.real("Asy"), p.real("Asz"), in.where});
+  model.add_section({p.text("id"), p.real("A"), p.real("Iy"), p.real("Iz"), p.real("J"), p.real("Asy"), p.real("Asz"),
+                     in.where, p.has("Ip") ? p.real("Ip") : 0.0});
 }
 
 Schema fix_schema() {

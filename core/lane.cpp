@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <queue>
 
@@ -167,9 +168,15 @@ std::shared_ptr<const Lane> grillage_lane(const Model& model, const DeckGrid& gr
                                           const SourceLocation& where) {
   const auto& y = grid.lines;
   const double tol = 1e-9 * (y.back() - y.front());
-  if (offset < y.front() - tol || offset > y.back() + tol)
-    throw InputError(where, "lane offset " + std::to_string(offset) + " m lies outside grillage '" + grid.id +
-                                "' (lines from " + std::to_string(y.front()) + " to " + std::to_string(y.back()) + " m)");
+  if (offset < y.front() - grid.axis_y - tol || offset > y.back() - grid.axis_y + tol) {
+    char text[320];
+    std::snprintf(text, sizeof text,
+                  "lane offset %g m lies outside grillage '%s': offsets from its centre line (y = %g m) must lie between "
+                  "%g and %g m, its outer lines",
+                  offset, grid.id.c_str(), grid.axis_y, y.front() - grid.axis_y, y.back() - grid.axis_y);
+    throw InputError(where, text);
+  }
+  offset += grid.axis_y;
   std::size_t j = 0;
   while (j + 2 < y.size() && offset > y[j + 1]) ++j;
   const double eta = std::clamp((offset - y[j]) / (y[j + 1] - y[j]), 0.0, 1.0);

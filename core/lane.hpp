@@ -41,8 +41,9 @@ class Lane {
 // InputError at `where` when no chain of line elements joins them.
 std::shared_ptr<const Lane> beam_line_lane(const Model& model, std::size_t from, std::size_t to,
                                            const SourceLocation& where);
-// A lane on a grillage at transverse position y = offset about the deck's axis. Throws
-// InputError at `where` when the offset is outside the outer lines.
+// A lane on a grillage at transverse position `offset` from the deck's centre line (y =
+// grid.axis_y + offset). Throws InputError at `where` when it lies outside the outer lines,
+// naming the offsets allowed.
 std::shared_ptr<const Lane> grillage_lane(const Model& model, const DeckGrid& grid, double offset,
                                           const SourceLocation& where);
 

@@ -66,7 +66,7 @@ Schema moving_load_schema() {
   s.add(ParamSpec::reference("from", ParamType::node_ref, "Beam line: the node where the lane starts.").optional());
   s.add(ParamSpec::reference("to", ParamType::node_ref, "Beam line: the node where the lane ends.").optional());
   s.add(ParamSpec::text("grillage", "Grillage lane: the id of the grillage.").optional());
-  s.add(ParamSpec::real("offset", "m", "Grillage lane: transverse position y of the lane about the deck's axis.").defaults_to("0"));
+  s.add(ParamSpec::real("offset", "m", "Grillage lane: transverse position of the lane from the grillage's centre line (its origin's y).").defaults_to("0"));
   s.add(ParamSpec::real("speed", "m/s", "Speed along the lane (negative: from its end towards its start)."));
   s.add(ParamSpec::real("start", "m", "Position of the reference point along the lane at t = 0 (negative: before the deck).").defaults_to("0"));
   s.add(ParamSpec::real("force", "N", "Single axle: downward force.").optional().non_negative());
@@ -97,7 +97,9 @@ void build_moving_load(const ItemInput& in, Model& model) {
   if (single == !axles.empty())
     throw InputError(in.where, "moving_load '" + id + "': give force/mass for one axle or <axle> children, not both or neither");
   if (single) axles.push_back({0.0, p.real_or("force", 0.0), p.real_or("mass", 0.0)});
-  model.add_moving_load(std::make_shared<MovingLoad>(id, lane, std::move(axles), p.real("speed"), p.real("start")));
+  auto load = std::make_shared<MovingLoad>(id, lane, std::move(axles), p.real("speed"), p.real("start"));
+  load->set_where(in.where);
+  model.add_moving_load(std::move(load));
 }
 
 }  // namespace

@@ -41,6 +41,7 @@ struct Section {
   double Asy = 0;  // shear area along local y, m^2 (0: no shear deformation)
   double Asz = 0;  // shear area along local z, m^2 (0: no shear deformation)
   SourceLocation where;
+  double Ip = 0;   // polar second moment for the torsional (rotary) mass rho Ip, m^4; 0: Iy + Iz
 };
 
 struct NodalLoad {
@@ -65,6 +66,7 @@ struct DeckGrid {
   std::vector<double> lines;                          // y of each longitudinal line
   std::vector<std::vector<std::size_t>> node;         // node[line][station]
   std::vector<std::vector<const Element*>> members;   // members[line][segment], along +x
+  double axis_y = 0;                                  // y of the deck's centre line (lane offsets are about it)
 };
 
 class MovingLoad;

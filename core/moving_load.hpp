@@ -33,12 +33,16 @@ class MovingLoad {
   bool has_mass() const;
   // The time at which the last axle has left the lane (when speed != 0).
   double exit_time() const;
+  // Where the deck defines it (for messages).
+  const SourceLocation& where() const { return where_; }
+  void set_where(SourceLocation w) { where_ = std::move(w); }
 
  private:
   std::string id_;
   std::shared_ptr<const Lane> lane_;
   std::vector<Axle> axles_;
   double speed_, start_;
+  SourceLocation where_;
 };
 
 }  // namespace trestle

@@ -15,7 +15,7 @@
 // Raised whenever a type a plugin sees (Registries, Registry, ElementType, ModelItemType,
 // Element, Model, Schema, ItemInput, and the VBI plugin's vehicle types) changes layout or
 // virtual functions.
-#define TRESTLE_PLUGIN_ABI_VERSION 1
+#define TRESTLE_PLUGIN_ABI_VERSION 2
 
 #define TRESTLE_PLUGIN_EXPORT extern "C" __attribute__((visibility("default")))
 

@@ -14,7 +14,7 @@ struct BeamProperties {
   double A = 0, Iy = 0, Iz = 0, J = 0;
   double Asy = 0, Asz = 0;
   double mass_per_length = 0;         // kg/m
-  double rotary_mass_per_length = 0;  // kg*m (torsional: rho * (Iy + Iz))
+  double rotary_mass_per_length = 0;  // kg*m (torsional: rho Ip, the section's Ip defaulting to Iy + Iz)
   MassForm mass_form = MassForm::consistent;
 
   static BeamProperties from(const Material& m, const Section& s, MassForm form) {
@@ -28,7 +28,7 @@ struct BeamProperties {
     p.Asy = s.Asy;
     p.Asz = s.Asz;
     p.mass_per_length = m.density * s.A;
-    p.rotary_mass_per_length = m.density * (s.Iy + s.Iz);
+    p.rotary_mass_per_length = m.density * (s.Ip > 0 ? s.Ip : s.Iy + s.Iz);
     p.mass_form = form;
     return p;
   }

@@ -105,7 +105,7 @@ GrillageLayout generate_grillage(const GrillageSpec& spec, Model& model) {
     }
 
   const Material& mat = *spec.material;
-  DeckGrid grid{spec.id, g.stations, g.lines, g.node, {}};
+  DeckGrid grid{spec.id, g.stations, g.lines, g.node, {}, spec.origin[1]};
   grid.members.resize(static_cast<std::size_t>(n_lines));
   auto add_member = [&](std::string id, std::size_t a, std::size_t b, const BeamProperties& p) -> const Element* {
     auto e = std::make_unique<Frame3d>(std::move(id), a, b, model.nodes()[a].x, model.nodes()[b].x,

@@ -1,7 +1,10 @@
 #include "elements/register_elements.hpp"
 
+#include <numeric>
+
 #include "core/input_limits.hpp"
 #include "elements/beam2d.hpp"
+#include "elements/beam_line.hpp"
 #include "elements/frame3d.hpp"
 #include "elements/grillage.hpp"
 #include "elements/point_mass.hpp"
@@ -176,10 +179,13 @@ Schema grillage_schema() {
   Schema s("grillage", "Generates a rectangular grillage deck of frame3d members (Hambly's grillage analogy for a plate, or explicit member sections).");
   s.add(ParamSpec::text("id", "Name; prefixes the generated node and member ids."));
   s.add(ParamSpec::vector3("origin", "m", "Start of the deck on its centre line.").defaults_to("0 0 0"));
-  s.add(ParamSpec::real("length", "m", "Length along x.").positive());
+  s.add(ParamSpec::real("length", "m", "Length along x (or give spans).").optional().positive());
+  s.add(ParamSpec::real_list("spans", "m", "Span lengths (instead of length): n_div divisions in each span, and a support line at "
+                                           "every span end (pin at the first, rollers after it) unless <support>s are given.")
+            .optional());
   s.add(ParamSpec::real("width", "m", "Width along y (lines from -width/2 to +width/2 about the origin).").positive());
   s.add(ParamSpec::integer("n_lines", "Number of longitudinal lines.").at_least(2));
-  s.add(ParamSpec::integer("n_div", "Uniform divisions along the length.").at_least(1));
+  s.add(ParamSpec::integer("n_div", "Uniform divisions along the length (of each span, with spans).").at_least(1));
   s.add(ParamSpec::real_list("stations", "m", "Extra x positions that must be node stations.").optional());
   s.add(ParamSpec::reference("material", ParamType::material_ref, "Material of the members."));
   s.add(ParamSpec::real("thickness", "m", "Plate thickness (plate mode).").optional().positive());
@@ -197,16 +203,29 @@ void build_grillage(const ItemInput& in, Model& model) {
   GrillageSpec g;
   g.id = p.text("id");
   g.origin = p.vector3("origin");
-  g.length = p.real("length");
+  if (p.has("length") == p.has("spans")) throw InputError(in.where, "grillage '" + p.text("id") + "': give either length or spans");
+  std::vector<double> spans = p.has("spans") ? p.reals("spans") : std::vector<double>{};
+  for (double L : spans)
+    if (!(L > 0)) throw InputError(p.where("spans"), "grillage '" + p.text("id") + "': every span must be longer than 0");
+  g.length = p.has("length") ? p.real("length") : std::accumulate(spans.begin(), spans.end(), 0.0);
   g.width = p.real("width");
   // Refused before a node is made: the counts are checked as read, before they become ints.
-  const double n_stations = static_cast<double>(p.integer("n_div")) + 1 +
+  const double n_stations = static_cast<double>(p.integer("n_div")) * static_cast<double>(std::max<std::size_t>(1, spans.size())) + 1 +
                             (p.has("stations") ? static_cast<double>(p.reals("stations").size()) : 0.0);
   check_node_count(input_limits(model), static_cast<double>(p.integer("n_lines")) * n_stations, p.where("n_div"),
                    "grillage '" + g.id + "': n_lines x (n_div + 1)");
   g.n_lines = static_cast<int>(p.integer("n_lines"));
   g.n_div = static_cast<int>(p.integer("n_div"));
   if (p.has("stations")) g.extra_stations = p.reals("stations");
+  if (!spans.empty()) {  // each span divided on its own; the generator's own division: the ends only
+    double x0 = g.origin[0];
+    for (double L : spans) {
+      for (int i = 1; i < g.n_div; ++i) g.extra_stations.push_back(x0 + L * i / g.n_div);
+      x0 += L;
+      g.extra_stations.push_back(x0);
+    }
+    g.n_div = 1;
+  }
   g.material = &model.material(p.text("material"), p.where("material"));
   if (p.has("thickness")) g.thickness = p.real("thickness");
   auto section = [&](const char* name) -> const Section* {
@@ -232,6 +251,17 @@ void build_grillage(const ItemInput& in, Model& model) {
     sup.where = s->where;
     g.supports.push_back(std::move(sup));
   }
+  if (g.supports.empty() && !spans.empty()) {
+    double x = g.origin[0];
+    for (std::size_t k = 0; k <= spans.size(); ++k) {
+      GrillageSupport sup;
+      sup.x = x;
+      sup.fixed = support_type_dofs(k == 0 ? "pin" : "roller");
+      sup.where = p.where("spans");
+      g.supports.push_back(std::move(sup));
+      if (k < spans.size()) x += spans[k];
+    }
+  }
   generate_grillage(g, model);
 }
 
@@ -246,6 +276,7 @@ void register_elements(Registries& r) {
   r.elements.add("point_mass", {point_mass_schema(), create_point_mass});
   r.model_items.add("elastic_support", {elastic_support_schema(), build_elastic_support});
   r.model_items.add("grillage", {grillage_schema(), build_grillage});
+  register_beam_line(r);
 }
 
 }  // namespace trestle

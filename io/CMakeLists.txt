@@ -1,13 +1,14 @@
 # io reads decks (core only) and writes results; the result writers know the solvers' result types.
 add_library(trestle_io SHARED atomic_file.cpp csv_writer.cpp deck_reader.cpp recorders.cpp result_files.cpp schema_doc.cpp
-  source_text.cpp study.cpp
+  progress_meter.cpp source_text.cpp study.cpp svg_plot.cpp
   transient_setup.cpp)
 add_library(trestle::io ALIAS trestle_io)
 target_link_libraries(trestle_io PUBLIC trestle::core trestle::solvers PRIVATE pugixml::pugixml trestle_warnings)
 
 # ParaView output (VTK XML files and .pvd collections), kept apart so that VTK stays out of
 # the deck reader.
-add_library(trestle_vtk SHARED vtk/mode_shape_files.cpp vtk/pvd_collection.cpp vtk/structure_grid.cpp vtk/structure_series.cpp)
+add_library(trestle_vtk SHARED vtk/mode_shape_files.cpp vtk/pvd_collection.cpp vtk/structure_grid.cpp vtk/structure_series.cpp
+  vtk/surface_file.cpp)
 add_library(trestle::vtk ALIAS trestle_vtk)
 target_link_libraries(trestle_vtk PUBLIC trestle::io VTK::CommonCore VTK::CommonDataModel
                       PRIVATE VTK::IOXML pugixml::pugixml trestle_warnings)

@@ -1,5 +1,8 @@
 #include "io/recorders.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "core/assembly.hpp"
 #include "io/csv_writer.hpp"
 
@@ -15,11 +18,14 @@ HistoryRecorder::HistoryRecorder(std::string name, std::vector<Channel> channels
 
 void HistoryRecorder::observe(const ResponseView& r) {
   const bool keep = r.step % every_ == 0;
+  // A step's time is t0 + step dt: the window's ends, computed the same way, may differ in the last bits.
+  const double slack = 1e-9 * std::max(1.0, std::abs(r.t));
+  const bool in_window = r.t >= peak_t0_ - slack && r.t <= peak_t1_ + slack;
   std::vector<double> row;
   if (keep) row.push_back(r.t);
   for (std::size_t k = 0; k < channels_.size(); ++k) {
     const double v = channels_[k].value(r);
-    peaks_[k].update(v, r.t);
+    if (in_window) peaks_[k].update(v, r.t);
     if (keep) row.push_back(v);
   }
   if (keep) rows_.push_back(std::move(row));

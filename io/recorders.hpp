@@ -32,6 +32,8 @@ class HistoryRecorder final : public StepObserver {
   HistoryRecorder(std::string name, std::vector<Channel> channels, int every);
 
   void observe(const ResponseView& r) override;
+  // Peaks only over t0 <= t <= t1 (the rows keep every step).
+  void set_peak_window(double t0, double t1) { peak_t0_ = t0, peak_t1_ = t1; }
   const std::string& name() const { return name_; }
   const std::vector<Channel>& channels() const { return channels_; }
   const std::vector<Peak>& peaks() const { return peaks_; }
@@ -44,6 +46,7 @@ class HistoryRecorder final : public StepObserver {
   std::string name_;
   std::vector<Channel> channels_;
   int every_;
+  double peak_t0_ = -std::numeric_limits<double>::infinity(), peak_t1_ = std::numeric_limits<double>::infinity();
   std::vector<Peak> peaks_;
   std::vector<std::vector<double>> rows_;
 };

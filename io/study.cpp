@@ -189,7 +189,8 @@ StudySpec read_study(const std::string& path) {
       if (peak == "abs") r.peak = StudyResult::Peak::abs;
       else if (peak == "max") r.peak = StudyResult::Peak::max;
       else if (peak == "min") r.peak = StudyResult::Peak::min;
-      else throw InputError(src.attribute_location(n.offset_debug(), "peak"), "peak is abs, max or min, not '" + peak + "'");
+      else if (peak == "daf") r.peak = StudyResult::Peak::daf;
+      else throw InputError(src.attribute_location(n.offset_debug(), "peak"), "peak is abs, max, min or daf, not '" + peak + "'");
       if (!names.insert(r.name).second) throw InputError(r.where, "duplicate column name '" + r.name + "'");
       s.results.push_back(std::move(r));
     } else {

@@ -12,6 +12,7 @@
 //       <option value="3"><set element="//support" attribute="kry" value="2e4"/></option>
 //     </parameter>
 //     <result name="midspan_displacement" unit="m" history="midspan" peak="abs"/>
+//     <result name="midspan_daf" history="midspan" peak="daf"/>
 //   </study>
 
 #include <string>
@@ -39,7 +40,8 @@ struct StudyResult {
   std::string name, unit;
   std::string history;  // a recorder of the deck, or a history of the run (vehicle_ID, contact_forces)
   std::string channel;  // empty: the history's only channel
-  enum class Peak { abs, max, min } peak = Peak::abs;
+  // daf: the dynamic amplification factor of a bridge response of a vehicle run (bridge_dafs.hpp)
+  enum class Peak { abs, max, min, daf } peak = Peak::abs;
   SourceLocation where;
 };
 

@@ -131,4 +131,19 @@ if(NOT err MATCHES "${clash}:[0-9]+:[0-9]+: .*recorder name 'contact_forces' is 
   message(FATAL_ERROR "trestle run <recorder named contact_forces>: expected the recorder's place and name, got:\n${err}")
 endif()
 
+# 8. trestle run's progress line goes to a terminal only: with stderr a pipe, no trace of it.
+run_trestle(run "${lab}/lab-crossing.xml")
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "trestle run lab-crossing.xml: expected exit code 0, got '${rc}'\nstderr:\n${err}")
+endif()
+if(err MATCHES "ETA" OR err MATCHES "\r")
+  message(FATAL_ERROR "trestle run with stderr not a terminal: expected no progress line, got:\n${err}")
+endif()
+
+# 9. trestle static places the deck's vehicles on their axle loads (not "0 mm at ").
+run_trestle(static "${lab}/lab-crossing.xml" --travel 2)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "4 of 4 wheels on the deck, 0.443804 kN" OR out MATCHES "0 mm at ")
+  message(FATAL_ERROR "trestle static lab-crossing.xml --travel 2: expected the car's four wheels on the deck, got:\n${out}\n${err}")
+endif()
+
 message(STATUS "trestle command line: all checks passed")

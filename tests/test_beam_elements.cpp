@@ -8,7 +8,9 @@
 #include "core/dof_map.hpp"
 #include "elements/beam2d.hpp"
 #include "elements/frame3d.hpp"
+#include "solvers/modal_solver.hpp"
 #include "solvers/static_solver.hpp"
+#include "test_support.hpp"
 
 using namespace trestle;
 using Catch::Matchers::WithinRel;
@@ -173,4 +175,30 @@ TEST_CASE("frame3d matrices are symmetric and consistent mass sums to the member
     CHECK_THAT(r.dot(M * r), WithinRel(mass, 1e-12));
     CHECK((K * r).norm() < 1e-12 * K.norm());
   }
+}
+
+TEST_CASE("frame3d torsional mass: rho (Iy + Iz) by default, rho Ip where the section gives Ip") {
+  // A shaft fixed at one end, free to twist only: its first mode is a quarter wave,
+  // w1 = (pi / 2 L) sqrt(G J / (rho Ip)).
+  auto first_torsion_hz = [](const std::string& section) {
+    std::string s = "<material id=\"steel\" E=\"2e11\" nu=\"0.3\" density=\"7850\"/>\n" + section;
+    const int n = 40;
+    for (int i = 0; i <= n; ++i) {
+      s += "<node id=\"" + std::to_string(i) + "\" x=\"" + test::num(2.0 * i / n) + "\"/>\n";
+      s += "<fix node=\"" + std::to_string(i) + "\" dofs=\"" + (i == 0 ? "ux uy uz rx ry rz" : "ux uy uz ry rz") + "\"/>\n";
+    }
+    for (int i = 0; i < n; ++i)
+      s += "<frame3d id=\"e" + std::to_string(i) + "\" n1=\"" + std::to_string(i) + "\" n2=\"" + std::to_string(i + 1) +
+           "\" material=\"steel\" section=\"s\"/>\n";
+    const Deck d = test::deck(test::in_model(s));
+    const DofMap map(*d.model);
+    ModalOptions o;
+    o.n_modes = 1;
+    return solve_modal(*d.model, map, o).frequency_hz(0);
+  };
+  const double G = 2e11 / 2.6, J = 1e-6, pi = std::acos(-1.0);
+  auto closed = [&](double Ip) { return pi / 4 * std::sqrt(G * J / (7850 * Ip)) / (2 * pi); };  // pi / (2 L), L = 2
+  CHECK_THAT(first_torsion_hz("<section id=\"s\" A=\"0.01\" Iy=\"3e-7\" Iz=\"5e-7\" J=\"1e-6\"/>\n"), WithinRel(closed(8e-7), 2e-4));
+  CHECK_THAT(first_torsion_hz("<section id=\"s\" A=\"0.01\" Iy=\"3e-7\" Iz=\"5e-7\" J=\"1e-6\" Ip=\"1e-6\"/>\n"),
+             WithinRel(closed(1e-6), 2e-4));
 }

@@ -288,7 +288,7 @@ TEST_CASE("iterative and monolithic coupling agree on the lab crossing with a ro
     return read_deck_text(test::source_path("examples/seed-lab/lab-crossing.xml"), text, registries());
   };
   const auto it = all_channels(deck("iterative")), mono = all_channels(deck("monolithic"));
-  CHECK(it.size() == 2 + 4 + 2 * 7 + 3);  // midspan u and a, four wheels, seven DOFs and their accelerations, three sensors
+  CHECK(it.size() == 2 + 4 + 2 * 7 + 3 + 1);  // midspan u and a, four wheels, seven DOFs and their accelerations, three sensors, cg_x
   check_channels_agree(it, mono, 1e-6);
 }
 
@@ -373,8 +373,8 @@ TEST_CASE("three vehicles on a grillage, a convoy and opposite directions, agree
         "<node_history name=\"mid_acc\" node=\"@15,2.5,0\" dofs=\"uz\" quantity=\"acceleration\"/></recorders></trestle>");
   };
   const auto it = all_channels(deck("iterative")), mono = all_channels(deck("monolithic"));
-  // Two deck recorders; 18 wheels; per vehicle its DOFs and their accelerations, and its sensors.
-  CHECK(it.size() == 2 + (6 + 2 + 10) + 2 * (3 + 6) + 1 + 2 * (2 + 2) + 1 + 2 * (5 + 10) + 3);
+  // Two deck recorders; 18 wheels; per vehicle its DOFs and their accelerations, its sensors and cg_x.
+  CHECK(it.size() == 2 + (6 + 2 + 10) + 2 * (3 + 6) + 1 + 1 + 2 * (2 + 2) + 1 + 1 + 2 * (5 + 10) + 3 + 1);
   check_channels_agree(it, mono, 1e-6);
   // The hinge: a sensor at the fifth wheel reads the same on either body.
   auto channel = [&](const std::string& name) {
@@ -956,8 +956,10 @@ TEST_CASE("tractor_semitrailer errors name the place") {
 }
 
 TEST_CASE("a time step too long for the wheel hop is reported once per vehicle, with a shorter one") {
-  // Wheel hop of the half car's front axle: sqrt((4e5 + 6e4) / 60) / (2 pi) = 13.94 Hz, so
-  // dt must not exceed 1 / (10 f) = 7.2 ms; 1 / (20 f) = 3.6 ms rounds down to 2 ms.
+  // The half car's highest mode is close to the wheel hop of its front axle,
+  // sqrt((4e5 + 6e4) / 60) / (2 pi) = 13.94 Hz (the body barely moves in it), so dt must not
+  // exceed 1 / (10 f) = 7.2 ms; 1 / (20 f) = 3.6 ms rounds down to 2 ms. test_sprung_mass checks
+  // the frequency itself against closed forms.
   const Deck d = vbi_deck(beam(half_car + "<vehicle id=\"car\" type=\"hc\" from=\"0\" to=\"20\" speed=\"15\" start=\"-2\"/>\n"
                                           "<vehicle id=\"car2\" type=\"hc\" from=\"20\" to=\"0\" speed=\"15\" start=\"-2\"/>\n",
                                "<transient dt=\"0.002\" duration=\"0.1\"/>"));
@@ -966,10 +968,10 @@ TEST_CASE("a time step too long for the wheel hop is reported once per vehicle, 
   const auto advice = time_step_advice(p, 0.01);
   REQUIRE(advice.size() == 2);
   CHECK(advice[0].vehicle == "car");
-  CHECK_THAT(advice[0].wheel_hop_hz, WithinRel(std::sqrt(4.6e5 / 60) / (2 * std::acos(-1.0)), 1e-12));
+  CHECK_THAT(advice[0].highest_hz, WithinRel(std::sqrt(4.6e5 / 60) / (2 * std::acos(-1.0)), 0.01));
   CHECK(advice[0].suggested_dt == 0.002);
   CHECK_THAT(describe(advice[0], 0.01), Contains("vehicle 'car'") && Contains("dt = 0.01 s") &&
-                                            Contains("13.94 Hz") && Contains("suggested dt = 0.002 s"));
+                                            Contains(" Hz") && Contains("suggested dt = 0.002 s"));
 }
 
 TEST_CASE("an interrupted coupled run stops at the end of the step, with its histories up to there") {

@@ -17,7 +17,9 @@
 #include "paraview_options.hpp"
 #include "reports.hpp"
 #include "plugins/vbi/register_vbi.hpp"
+#include "influence_command.hpp"
 #include "run_command.hpp"
+#include "static_command.hpp"
 #include "study_command.hpp"
 #include "transient_command.hpp"
 
@@ -44,16 +46,6 @@ int run_check(const std::string& deck_path, const Registries& reg) {
   const DofMap map(*deck.model);
   std::cout << deck_path << ": ok\n";
   app::print_model_summary(std::cout, deck, map);
-  return 0;
-}
-
-int run_static(const std::string& deck_path, const std::string& out_dir, const Registries& reg) {
-  const Deck deck = read_deck(deck_path, reg);
-  const DofMap map(*deck.model);
-  app::print_model_summary(std::cout, deck, map);
-  const StaticResult r = solve_static(*deck.model, map);
-  app::print_static_report(std::cout, deck, map, r);
-  if (!out_dir.empty()) print_written(write_static_results(out_dir, *deck.model, map, r));
   return 0;
 }
 
@@ -115,9 +107,11 @@ int main(int argc, char** argv) {
   auto* check = cli.add_subcommand("check", "Read and validate a deck, print a model summary");
   check->add_option("DECK", deck, "Input deck (XML)")->required();
 
-  auto* stat = cli.add_subcommand("static", "Linear static analysis under the deck's nodal loads");
+  auto* stat = cli.add_subcommand("static", "Linear static analysis under the deck's nodal loads and its vehicles' axle loads");
   stat->add_option("DECK", deck, "Input deck (XML)")->required();
   stat->add_option("--out", out_dir, "Directory for CSV results (displacements, reactions)");
+  std::vector<double> travel;
+  stat->add_option("--travel", travel, "Vehicles placed D m beyond their start (repeatable; default 0)");
 
   auto* modal = cli.add_subcommand("modal", "Natural frequencies, mass-normalised mode shapes, effective masses");
   modal->add_option("DECK", deck, "Input deck (XML)")->required();
@@ -135,6 +129,13 @@ int main(int argc, char** argv) {
   run->add_option("DECK", deck, "Input deck (XML) with <vehicle>s, <analysis><transient> and <vbi>")->required();
   run->add_option("--out", out_dir, "Directory for histories (CSV), events.csv, summary.json, summary.md and paraview/");
   paraview_options(run, true, true);
+  bool quiet = false;
+  run->add_flag("--quiet", quiet, "No progress line on the terminal");
+
+  auto* influence = cli.add_subcommand("influence", "Influence lines (and surfaces) of the recorded responses: <analysis><influence>");
+  influence->add_option("DECK", deck, "Input deck (XML) with <analysis><influence> and <recorders>")->required();
+  influence->add_option("--out", out_dir, "Directory for influence_ID.csv, envelope_ID.csv, influence_ID.svg and paraview/");
+  paraview_options(influence, false, false);
 
   auto* study = cli.add_subcommand("study", "A parameter study: every case of a study file, in parallel, in one table");
   std::string study_file;
@@ -145,7 +146,7 @@ int main(int argc, char** argv) {
 
   auto* schema = cli.add_subcommand("schema", "Print the deck reference generated from the parameter schemas (Markdown)");
   schema->add_option("--out", schema_out, "Write to this file instead of standard output");
-  for (CLI::App* sub : {check, stat, modal, transient, run, study, schema}) add_plugin_option(sub);
+  for (CLI::App* sub : {check, stat, modal, transient, run, influence, study, schema}) add_plugin_option(sub);
 
   CLI11_PARSE(cli, argc, argv);
   // Ctrl-C or a batch system's SIGTERM stops a transient run at the end of a step, with its
@@ -154,10 +155,11 @@ int main(int argc, char** argv) {
   try {
     const Registries reg = program_registries(plugins);
     if (*check) return run_check(deck, reg);
-    if (*stat) return run_static(deck, out_dir, reg);
+    if (*stat) return app::run_static_command(deck, out_dir, travel, reg);
     if (*modal) return run_modal(deck, n_modes, out_dir, paraview, reg);
-    if (*run) return app::run_vbi_command(deck, out_dir, paraview, reg);
+    if (*run) return app::run_vbi_command(deck, out_dir, paraview, reg, quiet);
     if (*transient) return app::run_transient_command(deck, out_dir, paraview, reg);
+    if (*influence) return app::run_influence_command(deck, out_dir, !paraview.off, reg);
     if (*study) return app::run_study_command(study_file, out_dir, jobs, reg);
     if (*schema) return run_schema(schema_out, reg);
   } catch (const InputError& e) {

@@ -36,7 +36,7 @@ void print_model_summary(std::ostream& out, const Deck& deck, const DofMap& map)
              m.dimension(), m.n_nodes(), m.elements().size(), map.n_free(), map.n_fixed(), total_mass(m));
 }
 
-void print_static_report(std::ostream& out, const Deck& deck, const DofMap& map, const StaticResult& r) {
+void print_static_report(std::ostream& out, const Deck& deck, const DofMap& map, const StaticResult& r, double vehicle_load_down) {
   const Model& m = *deck.model;
   Eigen::Index imax = 0;
   if (r.displacement.size() > 0) r.displacement.cwiseAbs().maxCoeff(&imax);
@@ -53,11 +53,13 @@ void print_static_report(std::ostream& out, const Deck& deck, const DofMap& map,
     }
   }
   out << "\nStatic analysis\n";
-  out << fmt("  largest translation: %.6g mm at %s\n", umax * 1e3, where.c_str());
+  if (umax == 0) out << "  largest translation: 0 mm (no load moves the model)\n";
+  else out << fmt("  largest translation: %.6g mm at %s\n", umax * 1e3, where.c_str());
   // Equilibrium: reactions balance the applied loads (an independent check on the solution).
   Eigen::Vector3d applied = Eigen::Vector3d::Zero(), reacted = Eigen::Vector3d::Zero();
   for (const auto& load : m.loads())
     if (!is_rotation(load.dof)) applied[static_cast<int>(load.dof)] += load.value;
+  applied[2] -= vehicle_load_down;  // wheels press downwards
   for (std::size_t k = 0; k < map.n_fixed(); ++k) {
     const DofRef& d = map.fixed_dof(k);
     if (!is_rotation(d.dof)) reacted[static_cast<int>(d.dof)] += r.reaction[static_cast<Eigen::Index>(k)];

@@ -11,7 +11,8 @@
 namespace trestle::app {
 
 void print_model_summary(std::ostream& out, const Deck& deck, const DofMap& map);
-void print_static_report(std::ostream& out, const Deck& deck, const DofMap& map, const StaticResult& r);
+void print_static_report(std::ostream& out, const Deck& deck, const DofMap& map, const StaticResult& r,
+                         double vehicle_load_down = 0);
 void print_modal_report(std::ostream& out, const Deck& deck, const ModalResult& r);
 
 }  // namespace trestle::app

@@ -1,5 +1,6 @@
 #include "run_command.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -8,9 +9,12 @@
 
 #include "core/dof_map.hpp"
 #include "io/deck.hpp"
+#include "io/progress_meter.hpp"
 #include "io/recorders.hpp"
 #include "io/transient_setup.hpp"
 #include "io/vtk/structure_series.hpp"
+#include "plugins/vbi/bridge_dafs.hpp"
+#include "plugins/vbi/peak_window.hpp"
 #include "plugins/vbi/time_step_check.hpp"
 #include "plugins/vbi/vbi_results.hpp"
 #include "plugins/vbi/vehicle_series.hpp"
@@ -19,8 +23,32 @@
 
 namespace trestle::app {
 
+namespace {
+
+// Feeds the progress line from the committed steps.
+class ProgressObserver final : public vbi::VbiObserver {
+ public:
+  explicit ProgressObserver(ProgressMeter& m) : meter_(m), start_(std::chrono::steady_clock::now()) {}
+  void observe(const vbi::CoupledRun& run) override {
+    meter_.update(run.report().step, run.time(),
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count());
+  }
+
+ private:
+  ProgressMeter& meter_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+std::string peak_window_text(const vbi::PeakWindow& w, std::pair<double, double> t) {
+  char text[160];
+  std::snprintf(text, sizeof text, "%s, t = %g to %g s", vbi::peak_window_name(w), t.first, t.second);
+  return text;
+}
+
+}  // namespace
+
 int run_vbi_command(const std::string& deck_path, const std::string& out_dir, const ParaviewOverrides& paraview,
-                    const Registries& registries) {
+                    const Registries& registries, bool quiet) {
   const Deck deck = read_deck(deck_path, registries);
   const auto* problem = deck.model->find_extension<vbi::VbiProblem>();
   if (!problem || problem->vehicles.empty())
@@ -66,6 +94,13 @@ int run_vbi_command(const std::string& deck_path, const std::string& out_dir, co
   std::vector<const HistoryRecorder*> histories;
   for (auto& r : bridge_recorders) histories.push_back(r.get());
   for (auto& r : run_histories) histories.push_back(&r->history());
+  const std::pair<double, double> window = vbi::peak_interval(*problem, settings);
+  for (auto& r : bridge_recorders) r->set_peak_window(window.first, window.second);
+  for (auto& r : run_histories) r->set_peak_window(window.first, window.second);
+  summary.peak_window = peak_window_text(problem->peaks, window);
+  ProgressMeter meter(ProgressMeter::wanted(quiet) ? &std::cerr : nullptr, settings.n_steps);
+  ProgressObserver progress(meter);
+  vbi_obs.push_back(&progress);
   // Whatever stops the run, what it has computed is written.
   auto write_results = [&](const vbi::RunSummary& s) {
     if (!out_dir.empty()) {
@@ -81,7 +116,9 @@ int run_vbi_command(const std::string& deck_path, const std::string& out_dir, co
   };
   try {
     summary.stats = run.run(bridge_obs, vbi_obs);
+    meter.finish();
   } catch (const SolverError& e) {
+    meter.finish();
     summary.stats = run.stats();
     summary.status = RunStatus::failed(e.what()).text;
     write_results(summary);
@@ -90,26 +127,9 @@ int run_vbi_command(const std::string& deck_path, const std::string& out_dir, co
   const RunStatus status = RunStatus::after_run(summary.stats.interrupted_by, summary.stats.steps, summary.stats.t_end);
   summary.status = status.text;
 
-  // DAF of every recorded bridge displacement against the quasi-static crawl (of the whole
-  // crossing: a run stopped early has none).
-  std::vector<int> eqs;
-  std::vector<std::pair<const HistoryRecorder*, std::size_t>> channels;
-  for (std::size_t i = 0; i < deck.recorders.size() && status.complete(); ++i) {
-    const RecorderSpec& r = deck.recorders[i];
-    if (r.type != "node_history" || r.quantity != "displacement") continue;
-    for (std::size_t k = 0; k < r.dofs.size(); ++k) {
-      eqs.push_back(map.equation(r.node, r.dofs[k]));
-      channels.emplace_back(bridge_recorders[i].get(), k);
-    }
-  }
-  const std::vector<double> statics =
-      eqs.empty() ? std::vector<double>{} : vbi::crawl_static_peaks(*deck.model, map, *problem, settings, eqs);
-  for (std::size_t i = 0; i < eqs.size(); ++i) {
-    const auto& [rec, k] = channels[i];
-    const Peak& p = rec->peaks()[k];
-    const double dynamic = statics[i] < 0 ? p.min : p.max;
-    summary.dafs.push_back({rec->name() + ":" + rec->channels()[k].name, rec->channels()[k].unit, dynamic, statics[i]});
-  }
+  // DAF of every recorded bridge response with a static counterpart, each against its own
+  // quasi-static crawl over the peak window (a run stopped early has none).
+  if (status.complete()) summary.dafs = vbi::bridge_dafs(deck, map, *problem, bridge_recorders, window);
 
   const auto& st = summary.stats;
   std::printf("\nVehicle-bridge run: %s coupling, dt = %g s, %ld steps to t = %g s%s%s\n", summary.coupling.c_str(),

@@ -16,7 +16,9 @@
 #include "io/deck.hpp"
 #include "io/recorders.hpp"
 #include "io/transient_setup.hpp"
+#include "plugins/vbi/bridge_dafs.hpp"
 #include "plugins/vbi/coupled_solver.hpp"
+#include "plugins/vbi/peak_window.hpp"
 #include "plugins/vbi/vbi_results.hpp"
 
 namespace trestle::app {
@@ -24,7 +26,7 @@ namespace trestle::app {
 namespace {
 
 
-double peak_of(const HistoryRecorder& h, const StudyResult& r) {
+std::size_t channel_of(const HistoryRecorder& h, const StudyResult& r) {
   std::size_t k = 0;
   if (r.channel.empty()) {
     if (h.channels().size() != 1)
@@ -38,11 +40,30 @@ double peak_of(const HistoryRecorder& h, const StudyResult& r) {
       throw InputError(r.where, "history '" + r.history + "' has no channel '" + r.channel + "' (it has " + names + ")");
     }
   }
+  return k;
+}
+
+// The DAF of channel k of h among a run's DAFs.
+double daf_of(const HistoryRecorder& h, std::size_t k, const StudyResult& r, const std::vector<vbi::RunSummary::Daf>& dafs) {
+  const std::string name = h.name() + ":" + h.channels()[k].name;
+  for (const auto& d : dafs)
+    if (d.channel == name) {
+      if (const auto v = d.daf()) return *v;
+      throw std::runtime_error("'" + name + "' has no DAF: its static crawl peak is 0");
+    }
+  throw InputError(r.where, "peak=\"daf\": '" + name + "' is not a bridge response of a vehicle run with a static "
+                            "counterpart (a node_history of displacement, a reaction_history or element_forces)");
+}
+
+double peak_of(const HistoryRecorder& h, const StudyResult& r, const std::vector<vbi::RunSummary::Daf>& dafs) {
+  const std::size_t k = channel_of(h, r);
+  if (r.peak == StudyResult::Peak::daf) return daf_of(h, k, r, dafs);
   const Peak& p = h.peaks()[k];
   switch (r.peak) {
     case StudyResult::Peak::max: return p.max;
     case StudyResult::Peak::min: return p.min;
-    case StudyResult::Peak::abs: break;
+    case StudyResult::Peak::abs:
+    case StudyResult::Peak::daf: break;
   }
   return std::max(std::abs(p.max), std::abs(p.min));
 }
@@ -69,17 +90,23 @@ std::vector<double> run_case(const StudySpec& study, const std::string& deck_pat
   for (const auto& r : recorders) histories[r->name()] = r.get();
 
   std::vector<std::unique_ptr<vbi::RunHistory>> run_histories;
+  std::vector<vbi::RunSummary::Daf> dafs;
   const auto* problem = deck.model->find_extension<vbi::VbiProblem>();
   if (problem && !problem->vehicles.empty()) {
     run_histories = vbi::make_run_histories(*problem);
     std::vector<vbi::VbiObserver*> vbi_obs;
+    const std::pair<double, double> window = vbi::peak_interval(*problem, settings);
+    for (auto& r : recorders) r->set_peak_window(window.first, window.second);
     for (auto& h : run_histories) {
+      h->set_peak_window(window.first, window.second);
       vbi_obs.push_back(h.get());
       histories[h->history().name()] = &h->history();
     }
     vbi::CoupledRun run(*deck.model, map, *problem, settings);
     const vbi::CoupledStats st = run.run(bridge_obs, vbi_obs);
     if (st.interrupted_by != 0) throw_interrupted(st.interrupted_by, st.steps, settings);
+    if (std::any_of(study.results.begin(), study.results.end(), [](const StudyResult& r) { return r.peak == StudyResult::Peak::daf; }))
+      dafs = vbi::bridge_dafs(deck, map, *problem, recorders, window);
   } else {
     const TransientStats st = run_transient(*deck.model, map, settings, bridge_obs);
     if (st.interrupted_by != 0) throw_interrupted(st.interrupted_by, st.steps, settings);
@@ -88,7 +115,7 @@ std::vector<double> run_case(const StudySpec& study, const std::string& deck_pat
   for (const StudyResult& r : study.results) {
     auto h = histories.find(r.history);
     if (h == histories.end()) throw InputError(r.where, "the deck records no history '" + r.history + "'");
-    out.push_back(peak_of(*h->second, r));
+    out.push_back(peak_of(*h->second, r, dafs));
   }
   return out;
 }
@@ -147,7 +174,7 @@ void write_study_tables(const StudySpec& study, const std::vector<StudyCase>& ca
   std::ostream& md = md_file.stream();
   md << "# " << (study.title.empty() ? "Study " + study.name : study.title) << "\n\n"
      << "Study `" << study.path << "` on `" << study.deck << "`; the deck of each case is in `" << study.name
-     << "/`. Results are peaks over the run (abs: largest magnitude).\n\n|";
+     << "/`. Results are peaks over the run (abs: largest magnitude; daf: dynamic amplification factor).\n\n|";
   for (std::size_t i = 0; i < header.size(); ++i) {
     std::string unit;
     if (i >= 1 && i <= study.parameters.size()) unit = study.parameters[i - 1].unit;

@@ -1,6 +1,6 @@
 # The vehicle-bridge interaction plugin: vehicles from data, moving contact, road roughness,
 # iterative and monolithic coupling. Registers its deck items with register_vbi().
-add_library(trestle_vbi SHARED coupled_solver.cpp roughness.cpp speed_profile.cpp time_step_check.cpp vbi_items.cpp vbi_results.cpp vehicle.cpp
+add_library(trestle_vbi SHARED bridge_dafs.cpp coupled_solver.cpp influence.cpp influence_items.cpp roughness.cpp peak_window.cpp speed_profile.cpp static_responses.cpp static_vehicles.cpp time_step_check.cpp vbi_items.cpp vbi_results.cpp vehicle.cpp
   vehicle_series.cpp)
 add_library(trestle::vbi ALIAS trestle_vbi)
 target_link_libraries(trestle_vbi PUBLIC trestle::core trestle::solvers trestle::io trestle::vtk PRIVATE trestle_warnings)

@@ -450,6 +450,16 @@ void CoupledRun::initialize() {
   for (Contact& c : contacts_) c.in_contact = c.force > 0 || c.kind != ContactKind::tyre;
 }
 
+void CoupledRun::add_contact_loads_now() {
+  for (const Contact& c : contacts_) {
+    for (std::size_t i = 0; i < c.eq.size(); ++i)
+      if (c.shape[i] != 0)
+        load_now_.free_eq.push_back(bridge_eqs_.full(c.eq[i])), load_now_.free_value.push_back(-c.shape[i] * c.force);
+    for (std::size_t i = 0; i < c.fixed_index.size(); ++i)
+      load_now_.fixed_index.push_back(c.fixed_index[i]), load_now_.fixed_value.push_back(-c.fixed_shape[i] * c.force);
+  }
+}
+
 void CoupledRun::commit(long step, double t) {
   const double w = 1 - settings_.integrator.alpha_f;
   // Bridge: the load that acted, for the next step's alpha_f term and for the observers'
@@ -460,13 +470,7 @@ void CoupledRun::commit(long step, double t) {
   std::vector<double> P(contacts_.size());
   for (std::size_t k = 0; k < contacts_.size(); ++k) P[k] = contacts_[k].force;
   contact_load(P, f);
-  for (const Contact& c : contacts_) {
-    for (std::size_t i = 0; i < c.eq.size(); ++i)
-      if (c.shape[i] != 0)
-        load_now_.free_eq.push_back(bridge_eqs_.full(c.eq[i])), load_now_.free_value.push_back(-c.shape[i] * c.force);
-    for (std::size_t i = 0; i < c.fixed_index.size(); ++i)
-      load_now_.fixed_index.push_back(c.fixed_index[i]), load_now_.fixed_value.push_back(-c.fixed_shape[i] * c.force);
-  }
+  add_contact_loads_now();
   bridge_guard_.check(bridge_int_->finish_step(work_, f), step);
   bridge_int_->commit();
   for (std::size_t v = 0; v < vehicles_.size(); ++v) {
@@ -496,6 +500,7 @@ CoupledStats CoupledRun::run(std::span<StepObserver* const> bridge_observers, st
   if (settings_.method != TransientMethod::direct)
     throw ModelError("vehicle-bridge coupling integrates the bridge directly: use method=\"direct\" in <transient>");
   initialize();
+  add_contact_loads_now();  // the initial state's observers see the wheel loads too (reactions)
   StateResponse view(bridge_int_->state(), bridge_eqs_);
   auto notify = [&](long step, double t) {
     view.step = step;

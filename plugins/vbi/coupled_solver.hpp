@@ -138,6 +138,8 @@ class CoupledRun {
   void contact_load(const std::vector<double>& P, Eigen::VectorXd& f) const;  // -sum N' P
   void initialize();
   void commit(long step, double t);
+  // Adds the contact forces that act now to load_now_ (the loads the observers see).
+  void add_contact_loads_now();
 
   const DofMap& map_;
   const VbiProblem& problem_;

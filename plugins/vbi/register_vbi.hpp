@@ -2,10 +2,11 @@
 #include <string>
 
 #include "core/registries.hpp"
+#include "plugins/vbi/vbi_problem.hpp"
 #include "plugins/vbi/vehicle.hpp"
 
 namespace trestle::vbi {
-// Adds the vehicle-bridge plugin's deck items: vehicle types (quarter_car, half_car, full_car,
+// Adds the vehicle-bridge plugin's deck items: vehicle types (sprung_mass, quarter_car, half_car, full_car,
 // truck, moving_force, moving_mass), <road>, <vehicle>, and <analysis><vbi>.
 void register_vbi(Registries& registries, const std::string& origin = "trestle::vbi");
 
@@ -13,4 +14,12 @@ void register_vbi(Registries& registries, const std::string& origin = "trestle::
 // it to the deck's vehicle types, so that <vehicle type="spec.id"> can place it. Throws
 // InputError at in.where for a duplicate id or a spec VehicleModel rejects.
 void add_vehicle_type(const ItemInput& in, Model& model, VehicleSpec spec);
+
+// Puts v (its model set) on the lane that `in` names: from and to (a beam line), or grillage and
+// offset, with direction; sets v's wheel lanes, tracks and direction. Throws InputError at the
+// attribute at fault, an offset that puts a wheel off the grillage naming the offsets allowed.
+void place_on_lane(VehiclePlacement& v, const ItemInput& in, const Model& model);
+// label: what v is in the message ("vehicle").
+void check_vehicle_offset(const VehiclePlacement& v, const DeckGrid& grid, double offset, const SourceLocation& where,
+                          const std::string& label);
 }  // namespace trestle::vbi

@@ -90,6 +90,7 @@ std::shared_ptr<const HarmonicProfile> iso_8608_profile(const IsoRoughnessOption
 enum class TrackCorrelation { identical, independent, coherent };
 struct TwoTrackProfile {
   std::shared_ptr<const RoadProfile> left, right;
+  bool smooth = false;  // both tracks r = 0 (a <road type="smooth">)
 };
 // track_width (m) >= 0 and kappa >= 0 are used only by coherent. Throws std::invalid_argument.
 TwoTrackProfile iso_8608_profiles(const IsoRoughnessOptions& o, TrackCorrelation c, double track_width = 0,

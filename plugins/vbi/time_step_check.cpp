@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 
 #include "plugins/vbi/vehicle.hpp"
 
@@ -23,11 +22,9 @@ double round_down_125(double x) {
 std::vector<TimeStepAdvice> time_step_advice(const VbiProblem& problem, double dt) {
   std::vector<TimeStepAdvice> out;
   for (const VehiclePlacement& v : problem.vehicles) {
-    const VehicleModel& m = *v.model;
-    if (m.contact() != ContactKind::tyre) continue;
-    double f = 0;
-    for (const WheelSpec& w : m.spec().wheels)
-      if (w.mass > 0) f = std::max(f, std::sqrt((w.tyre_k + w.suspension_k) / w.mass) / (2 * std::numbers::pi));
+    const Eigen::VectorXd f_all = v.model->rigid_road_frequencies();
+    if (f_all.size() == 0) continue;
+    const double f = f_all.maxCoeff();
     if (!(f > 0) || dt <= 1 / (10 * f)) continue;
     out.push_back({v.id, f, round_down_125(1 / (20 * f))});
   }
@@ -37,9 +34,10 @@ std::vector<TimeStepAdvice> time_step_advice(const VbiProblem& problem, double d
 std::string describe(const TimeStepAdvice& a, double dt) {
   char text[256];
   std::snprintf(text, sizeof text,
-                "vehicle '%s': dt = %g s is longer than a tenth of its wheel-hop period (f = %.4g Hz, 1/(10 f) = %.3g s); "
+                "vehicle '%s': dt = %g s is longer than a tenth of the period of its highest mode on a rigid road "
+                "(f = %.4g Hz, 1/(10 f) = %.3g s); "
                 "suggested dt = %g s",
-                a.vehicle.c_str(), dt, a.wheel_hop_hz, 1 / (10 * a.wheel_hop_hz), a.suggested_dt);
+                a.vehicle.c_str(), dt, a.highest_hz, 1 / (10 * a.highest_hz), a.suggested_dt);
   return text;
 }
 

@@ -5,6 +5,7 @@
 
 #include "core/input_limits.hpp"
 #include "core/registries.hpp"
+#include "plugins/vbi/influence_items.hpp"
 #include "plugins/vbi/register_vbi.hpp"
 #include "plugins/vbi/vbi_problem.hpp"
 
@@ -74,6 +75,30 @@ Schema quarter_car_schema() {
 void build_quarter_car(const ItemInput& in, Model& model) {
   VehicleSpec v = body_spec(in, "quarter_car", false, false);
   v.wheels.push_back(wheel_from(in.params));  // under the body's centre of mass
+  add_vehicle_type(in, model, std::move(v));
+}
+
+Schema sprung_mass_schema() {
+  Schema s("sprung_mass",
+           "Vehicle type: one mass on a spring and dashpot that stand on the road (1 DOF: bounce; Biggs' sprung mass, "
+           "Yang and Yau's sprung mass model). Its static load is m g.");
+  s.add(id_param());
+  s.add(ParamSpec::real("mass", "kg", "The sprung mass.").positive());
+  s.add(ParamSpec::real("k", "N/m", "Spring stiffness between the mass and the road.").positive());
+  s.add(ParamSpec::real("c", "N*s/m", "Dashpot between the mass and the road.").defaults_to("0").non_negative());
+  return s;
+}
+
+void build_sprung_mass(const ItemInput& in, Model& model) {
+  VehicleSpec v;
+  v.id = in.params.text("id");
+  v.template_name = "sprung_mass";
+  v.body_mass = in.params.real("mass");
+  v.body_on_tyre = true;
+  WheelSpec w;
+  w.tyre_k = in.params.real("k");
+  w.tyre_c = in.params.real("c");
+  v.wheels.push_back(w);
   add_vehicle_type(in, model, std::move(v));
 }
 
@@ -238,7 +263,9 @@ void build_point_vehicle(const ItemInput& in, Model& model, ContactKind kind) {
 }
 
 Schema road_schema() {
-  Schema s("road", "A road surface profile for vehicles (attribute road= of <vehicle>): smooth, ISO 8608 random, or measured.");
+  Schema s("road", "A road surface profile for vehicles (attribute road= of <vehicle>): smooth, ISO 8608 random, or measured. "
+                   "Its x is the distance along the lane from the lane's start (from, or the grillage's x origin), for either "
+                   "direction: negative on the approach before the start, past the lane's length beyond its end.");
   s.add(ParamSpec::text("id", "Name of the road."));
   s.add(ParamSpec::choice("type", {"smooth", "iso8608", "csv"}, "smooth: r = 0; iso8608: random profile of a class; csv: a measured profile."));
   s.add(ParamSpec::choice("class", {"A", "B", "C", "D", "E", "F", "G", "H"}, "iso8608: road class (geometric-mean Gd(n0) at n0 = 0.1 cycles/m, waviness 2).").defaults_to("A"));
@@ -250,7 +277,9 @@ Schema road_schema() {
   s.add(ParamSpec::choice("tracks", {"identical", "independent", "coherent"}, "iso8608: left and right wheel tracks (a csv file gives them by its columns).").defaults_to("identical"));
   s.add(ParamSpec::real("track_width", "m", "coherent: distance between the tracks.").defaults_to("0").non_negative());
   s.add(ParamSpec::real("kappa", "1", "coherent: coherence exp(-kappa n track_width) between the tracks.").defaults_to("1").non_negative());
-  s.add(ParamSpec::text("file", "csv: path of the profile, relative to this file: columns x_m,r_m (both wheel tracks) or x_m,left_m,right_m.").optional());
+  s.add(ParamSpec::text("file", "csv: path of the profile, relative to this file: columns x_m,r_m (both wheel tracks) or x_m,left_m,right_m; "
+                                  "x as for every road (from the lane's start), interpolated linearly, and held at its first and last "
+                                  "elevations beyond its ends.").optional());
   return s;
 }
 
@@ -269,6 +298,7 @@ void build_road(const ItemInput& in, Model& model) {
       reject_unused(p, {"class", "seed", "n_min", "n_max", "n_harmonics", "contact_length", "tracks", "track_width", "kappa", "file"},
                     "smooth");
       road->left = road->right = smooth_road();
+      road->smooth = true;
     } else if (type == "csv") {
       if (!p.has("file")) throw InputError(in.where, "a csv road needs file");
       const std::string path = input_file_path(input_limits(model), in.where.file, p.text("file"), p.where("file"));
@@ -325,19 +355,73 @@ std::shared_ptr<Schema> speed_point_schema() {
   return s;
 }
 
+}  // namespace
+
+// The wheels of a vehicle at `offset` must all run between the grillage's outer lines: the
+// error names the offset as written and the range its track allows.
+void check_vehicle_offset(const VehiclePlacement& v, const DeckGrid& grid, double offset, const SourceLocation& where,
+                          const std::string& label) {
+  double left = 0, right = 0;  // the wheels' extremes about the vehicle's centre line, as they run on the road
+  for (const auto& w : v.model->spec().wheels) {
+    const double y = v.backward ? -w.y : w.y;
+    left = std::max(left, y);
+    right = std::min(right, y);
+  }
+  const double lo = grid.lines.front() - grid.axis_y - right, hi = grid.lines.back() - grid.axis_y - left;
+  const double tol = 1e-9 * (grid.lines.back() - grid.lines.front());
+  if (offset >= lo - tol && offset <= hi + tol) return;
+  char text[400];
+  std::snprintf(text, sizeof text,
+                "%s '%s': offset %g m puts its wheels outside grillage '%s' (outer lines at %g and %g m from its "
+                "centre line); with wheels from %g to %g m about its own centre line, the offset must lie between %g and %g m",
+                label.c_str(), v.id.c_str(), offset, grid.id.c_str(), grid.lines.front() - grid.axis_y, grid.lines.back() - grid.axis_y,
+                right, left, lo, hi);
+  throw InputError(where, text);
+}
+
+void place_on_lane(VehiclePlacement& v, const ItemInput& in, const Model& model) {
+  const auto& p = in.params;
+  v.backward = p.text("direction") == "backward";
+  const bool beam = p.has("from") || p.has("to");
+  if (beam == p.has("grillage"))
+    throw InputError(in.where, in.tag + " '" + v.id + "': give either from and to (a beam line) or grillage (a lane)");
+  const auto& wheels = v.model->spec().wheels;
+  if (beam) {
+    if (!p.has("from") || !p.has("to")) throw InputError(in.where, in.tag + " '" + v.id + "': a beam line needs from and to");
+    auto lane = beam_line_lane(model, model.node_index(p.text("from"), p.where("from")),
+                               model.node_index(p.text("to"), p.where("to")), in.where);
+    v.wheel_lanes.assign(wheels.size(), lane);
+  } else {
+    const DeckGrid& grid = model.deck_grid(p.text("grillage"), p.where("grillage"));
+    check_vehicle_offset(v, grid, p.real("offset"), p.where("offset"), in.tag);
+    for (const auto& w : wheels) {
+      const double y = p.real("offset") + (v.backward ? -w.y : w.y);
+      v.wheel_lanes.push_back(grillage_lane(model, grid, y, p.where("offset")));
+    }
+  }
+  // Tracks are the road's: a wheel on the left of a backward vehicle runs on the right track.
+  for (const auto& w : wheels) v.track.push_back((v.backward ? -w.y : w.y) >= 0 ? 0 : 1);
+}
+
+namespace {
+
 Schema vehicle_schema() {
   Schema s("vehicle", "A vehicle of a given type travelling along a lane: a beam line (from, to) or a grillage lane (grillage, offset).");
   s.add(ParamSpec::text("id", "Name of this vehicle."));
-  s.add(ParamSpec::text("type", "The vehicle type (a quarter_car, half_car, full_car, truck, tractor_semitrailer, moving_force or moving_mass id)."));
+  s.add(ParamSpec::text("type", "The vehicle type (a sprung_mass, quarter_car, half_car, full_car, truck, tractor_semitrailer, moving_force or moving_mass id)."));
   s.add(ParamSpec::reference("from", ParamType::node_ref, "Beam line: the node where the lane starts.").optional());
   s.add(ParamSpec::reference("to", ParamType::node_ref, "Beam line: the node where the lane ends.").optional());
   s.add(ParamSpec::text("grillage", "Grillage lane: the grillage's id.").optional());
-  s.add(ParamSpec::real("offset", "m", "Grillage lane: transverse position y of the vehicle's centre line.").defaults_to("0"));
+  s.add(ParamSpec::real("offset", "m", "Grillage lane: transverse position of the vehicle's centre line from the grillage's centre "
+                                       "line (its origin's y; positive to the left, +y).").defaults_to("0"));
   s.add(ParamSpec::real("speed", "m/s", "Speed at t = 0.").non_negative());
   s.add(ParamSpec::real("acceleration", "m/s^2", "Constant acceleration (negative: braking, until the vehicle stops; it then stays).")
             .defaults_to("0"));
-  s.add(ParamSpec::real("start", "m", "Distance of the centre of mass along the lane at t = 0 (negative: on the approach road).").defaults_to("0"));
-  s.add(ParamSpec::choice("direction", {"forward", "backward"}, "forward: from the lane's start to its end; backward: the other way.").defaults_to("forward"));
+  s.add(ParamSpec::real("start", "m", "Distance travelled by the centre of mass at t = 0, counted from where the vehicle enters the lane "
+                                      "(forward: the lane's start; backward: its end); negative: on the approach road.").defaults_to("0"));
+  s.add(ParamSpec::choice("direction", {"forward", "backward"}, "forward: from the lane's start (from, or the grillage's x origin) to its "
+                                                               "end; backward: from its end to its start, start counted from the end, "
+                                                               "the vehicle's left on the deck's right.").defaults_to("forward"));
   s.add(ParamSpec::text("road", "The road profile (a <road> id); default smooth.").optional());
   s.add(ParamSpec::real("added_mass", "kg",
                         "Counterweight at the body's centre of mass (negative: a lighter body); changes the static wheel loads.")
@@ -391,32 +475,17 @@ void build_vehicle(const ItemInput& in, Model& model) {
     v.motion = SpeedProfile::through_points(p.real("speed"), points);
   }
   v.start = p.real("start");
-  v.backward = p.text("direction") == "backward";
-  const bool beam = p.has("from") || p.has("to");
-  if (beam == p.has("grillage"))
-    throw InputError(in.where, "vehicle '" + v.id + "': give either from and to (a beam line) or grillage (a lane)");
-  const auto& wheels = v.model->spec().wheels;
-  if (beam) {
-    if (!p.has("from") || !p.has("to")) throw InputError(in.where, "vehicle '" + v.id + "': a beam line needs from and to");
-    auto lane = beam_line_lane(model, model.node_index(p.text("from"), p.where("from")),
-                               model.node_index(p.text("to"), p.where("to")), in.where);
-    v.wheel_lanes.assign(wheels.size(), lane);
-  } else {
-    const DeckGrid& grid = model.deck_grid(p.text("grillage"), p.where("grillage"));
-    for (const auto& w : wheels) {
-      const double y = p.real("offset") + (v.backward ? -w.y : w.y);
-      v.wheel_lanes.push_back(grillage_lane(model, grid, y, p.where("offset")));
-    }
-  }
-  // Tracks are the road's: a wheel on the left of a backward vehicle runs on the right track.
-  for (const auto& w : wheels) v.track.push_back((v.backward ? -w.y : w.y) >= 0 ? 0 : 1);
+  place_on_lane(v, in, model);
   if (p.has("road")) {
     auto r = prob.roads.find(p.text("road"));
     if (r == prob.roads.end()) throw InputError(p.where("road"), "no road with id '" + p.text("road") + "'");
     v.road = r->second;
+    v.road_id = p.text("road");
+    v.road_where = p.where("road");
   } else {
     auto smooth = std::make_shared<TwoTrackProfile>();
     smooth->left = smooth->right = smooth_road();
+    smooth->smooth = true;
     v.road = smooth;
   }
   for (const ItemInput* s : in.children_named("sensor")) {
@@ -440,6 +509,10 @@ Schema vbi_schema() {
   s.add(ParamSpec::choice("on_failure", {"stop", "warn"}, "A step that does not converge stops the run, or warns and goes on.").defaults_to("stop"));
   s.add(ParamSpec::choice("initial", {"rest", "static"}, "rest: the bridge at rest, vehicles settled on the road; static: vehicles and bridge in static equilibrium together (a parked vehicle).").defaults_to("rest"));
   s.add(ParamSpec::integer("static_samples", "Vehicle positions of the quasi-static crawl that gives the DAF's static reference.").defaults_to("400").at_least(2).at_most(100000));
+  s.add(ParamSpec::choice("peaks", {"run", "on_bridge", "window"},
+                          "Where peaks and DAFs are taken: the whole run; the steps while some wheel is on the bridge; or "
+                          "peak_window. The DAF's static crawl covers the same times.").defaults_to("run"));
+  s.add(ParamSpec::real_list("peak_window", "s", "peaks=\"window\": the times T0 T1.").optional());
   return s;
 }
 
@@ -457,6 +530,20 @@ void build_vbi(const ItemInput& in, Model& model) {
   c.stop_on_failure = p.text("on_failure") == "stop";
   c.initial_static = p.text("initial") == "static";
   c.static_samples = static_cast<int>(p.integer("static_samples"));
+  PeakWindow& w = problem(model).peaks;
+  const std::string& kind = p.text("peaks");
+  w.kind = kind == "window" ? PeakWindow::Kind::window : kind == "on_bridge" ? PeakWindow::Kind::on_bridge : PeakWindow::Kind::run;
+  w.where = p.where("peaks");
+  if ((w.kind == PeakWindow::Kind::window) != p.has("peak_window"))
+    throw InputError(p.has("peak_window") ? p.where("peak_window") : p.where("peaks"),
+                     "peak_window T0 T1 goes with peaks=\"window\", and only with it");
+  if (p.has("peak_window")) {
+    const auto& t = p.reals("peak_window");
+    if (t.size() != 2 || !(t[1] > t[0]))
+      throw InputError(p.where("peak_window"), "peak_window needs two times T0 T1 with T1 > T0");
+    w.t0 = t[0], w.t1 = t[1];
+    w.where = p.where("peak_window");
+  }
 }
 
 }  // namespace
@@ -473,6 +560,7 @@ void add_vehicle_type(const ItemInput& in, Model& model, VehicleSpec spec) {
 
 void register_vbi(Registries& r, const std::string& origin) {
   r.model_items.add("quarter_car", {quarter_car_schema(), build_quarter_car}, origin);
+  r.model_items.add("sprung_mass", {sprung_mass_schema(), build_sprung_mass}, origin);
   r.model_items.add("half_car", {half_car_schema(), build_half_car}, origin);
   r.model_items.add("full_car", {full_car_schema(), build_full_car}, origin);
   r.model_items.add("truck", {truck_schema(), build_truck}, origin);
@@ -486,6 +574,7 @@ void register_vbi(Registries& r, const std::string& origin) {
   r.model_items.add("road", {road_schema(), build_road}, origin);
   r.model_items.add("vehicle", {vehicle_schema(), build_vehicle}, origin);
   r.analysis_items.add("vbi", {vbi_schema(), build_vbi}, origin);
+  register_influence(r, origin);
 }
 
 }  // namespace trestle::vbi

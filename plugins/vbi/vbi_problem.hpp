@@ -30,15 +30,19 @@ struct VehiclePlacement {
   bool backward = false;    // travels from the lane's end towards its start
   std::vector<int> track;   // per wheel: 0 left (y >= 0), 1 right
   std::shared_ptr<const TwoTrackProfile> road;
+  std::string road_id;      // the <road> named, or empty: smooth
+  SourceLocation road_where;
   std::vector<VehicleSensor> sensors;
   SourceLocation where;
 
   double travelled(double t) const { return start + motion.distance(t); }
   double travel_speed(double t) const { return motion.speed(t); }
   // Position of wheel k along its lane and its rate of change.
-  double wheel_position(std::size_t k, double t) const {
-    const double d = travelled(t) + model->spec().wheels[k].x;
-    return backward ? wheel_lanes[k]->length() - d : d;
+  double wheel_position(std::size_t k, double t) const { return wheel_position_travelled(k, travelled(t)); }
+  // The same when the centre of mass has travelled d from where the vehicle enters the lane.
+  double wheel_position_travelled(std::size_t k, double d) const {
+    const double s = d + model->spec().wheels[k].x;
+    return backward ? wheel_lanes[k]->length() - s : s;
   }
   double wheel_rate(double t) const { return backward ? -travel_speed(t) : travel_speed(t); }
   double wheel_rate_change(double t) const { return backward ? -motion.acceleration(t) : motion.acceleration(t); }
@@ -56,11 +60,19 @@ struct CouplingSettings {
   int static_samples = 400;     // crawl positions for the static reference of the DAF
 };
 
+// The part of a run over which peaks (and DAFs, with their static crawl) are taken.
+struct PeakWindow {
+  enum class Kind { run, on_bridge, window } kind = Kind::run;
+  double t0 = 0, t1 = 0;  // window: the times, s
+  SourceLocation where;
+};
+
 struct VbiProblem {
   std::map<std::string, std::shared_ptr<const VehicleModel>, std::less<>> vehicle_types;
   std::map<std::string, std::shared_ptr<const TwoTrackProfile>, std::less<>> roads;
   std::vector<VehiclePlacement> vehicles;
   CouplingSettings coupling;
+  PeakWindow peaks;
 };
 
 }  // namespace trestle::vbi

@@ -10,6 +10,7 @@
 #include "io/csv_writer.hpp"
 #include "solvers/cholmod_factor.hpp"
 #include "solvers/static_solver.hpp"
+#include "plugins/vbi/static_responses.hpp"
 
 namespace trestle::vbi {
 
@@ -86,6 +87,12 @@ std::vector<std::unique_ptr<RunHistory>> make_run_histories(const VbiProblem& pr
       const Eigen::RowVectorXd row = m.body_point(s.x, s.y, s.body);
       ch.push_back({{s.name + "_az", "m/s^2", {}}, [vi, row](const CoupledRun& r) { return row.dot(r.vehicle_state(vi).a); }});
     }
+    // Where the vehicle is: the global x of its centre of mass on its lane (extended straight off the deck).
+    ch.push_back({{"cg_x", "m", {}}, [vi](const CoupledRun& r) {
+                    const VehiclePlacement& p = r.problem().vehicles[vi];
+                    const double d = p.travelled(r.time());
+                    return p.wheel_lanes[0]->position(p.backward ? p.wheel_lanes[0]->length() - d : d)[0];
+                  }});
     out.push_back(std::make_unique<RunHistory>("vehicle_" + v.id, std::move(ch)));
   }
   out.push_back(std::make_unique<RunHistory>(
@@ -97,67 +104,17 @@ std::vector<std::unique_ptr<RunHistory>> make_run_histories(const VbiProblem& pr
 
 std::vector<double> crawl_static_peaks(const Model& model, const DofMap& map, const VbiProblem& problem,
                                        const TransientSettings& s, const std::vector<int>& eqs) {
-  CholmodFactor K;
-  factor_stiffness(assemble(model, map, MatrixKind::stiffness), map, K);
-  const TransientLoads other(model, map, CouplingSettings::gravity);
-  Eigen::VectorXd f(static_cast<Eigen::Index>(map.n_free())), u;
-  DeckPoint point;
-  SparseLoad load;
-  // The static displacement at time t: the deck's own loads at t, and every wheel on the deck
-  // pressing with its static load where the run puts it at t.
-  auto static_at = [&](double t) -> const Eigen::VectorXd& {
-    other.evaluate(t, load);
-    for (const auto& v : problem.vehicles)
-      for (std::size_t k = 0; k < v.model->n_wheels(); ++k) {
-        v.wheel_lanes[k]->locate(v.wheel_position(k, t), point);
-        add_deck_point_force(map, point, v.model->static_load(k), load);
-      }
-    f.setZero();
-    load.scatter(f);
-    K.solve(f, u);
-    return u;
-  };
-  const int samples = problem.coupling.static_samples;
-  const double t_end = s.t0 + s.dt * static_cast<double>(s.n_steps);
-  const auto instant = [&](int j) { return s.t0 + (t_end - s.t0) * j / (samples - 1); };
-  std::vector<std::vector<double>> sampled(eqs.size(), std::vector<double>(static_cast<std::size_t>(samples), 0.0));
-  for (int j = 0; j < samples; ++j) {
-    const Eigen::VectorXd& x = static_at(instant(j));
-    for (std::size_t i = 0; i < eqs.size(); ++i)
-      if (eqs[i] >= 0) sampled[i][static_cast<std::size_t>(j)] = x[eqs[i]];
-  }
-  // Each peak lies within a sample of a sample that is a local extreme of |u|: golden-section
-  // search between its neighbours (to 1e-9 of that interval), for every such sample, so that a
-  // peak between two samples is found wherever it falls.
-  const double g = (std::sqrt(5.0) - 1) / 2;
-  std::vector<double> peak(eqs.size(), 0.0);
-  for (std::size_t i = 0; i < eqs.size(); ++i) {
-    if (eqs[i] < 0) continue;
-    const std::vector<double>& u_i = sampled[i];
-    for (int j = 0; j < samples; ++j) {
-      const double here = std::abs(u_i[static_cast<std::size_t>(j)]);
-      if (here > std::abs(peak[i])) peak[i] = u_i[static_cast<std::size_t>(j)];
-      const double before = j > 0 ? std::abs(u_i[static_cast<std::size_t>(j - 1)]) : -1.0;
-      const double after = j + 1 < samples ? std::abs(u_i[static_cast<std::size_t>(j + 1)]) : -1.0;
-      if (here == 0 || here < before || here <= after) continue;  // not a local extreme (ties: the last)
-      const auto size = [&](double t) { return std::abs(static_at(t)[eqs[i]]); };
-      double a = instant(std::max(j - 1, 0)), b = instant(std::min(j + 1, samples - 1));
-      double c = b - g * (b - a), d = a + g * (b - a), fc = size(c), fd = size(d);
-      for (int it = 0; it < 45; ++it) {
-        if (fc > fd) b = d, d = c, fd = fc, c = b - g * (b - a), fc = size(c);
-        else a = c, c = d, fc = fd, d = a + g * (b - a), fd = size(d);
-      }
-      const double x = static_at(0.5 * (a + b))[eqs[i]];
-      if (std::abs(x) > std::abs(peak[i])) peak[i] = x;
-    }
-  }
-  return peak;
+  std::vector<ChannelValue> channels;
+  for (int eq : eqs) channels.push_back([eq](const ResponseView& v) { return eq >= 0 ? v.displacement(eq) : 0.0; });
+  return crawl_static_peaks(model, map, problem, {s.t0, s.t0 + s.dt * static_cast<double>(s.n_steps)},
+                            problem.coupling.static_samples, channels);
 }
 
 std::string summary_markdown(const RunSummary& s, const CoupledRun& run,
                              const std::vector<const HistoryRecorder*>& histories) {
   std::ostringstream o;
   char line[512];
+  o << "Peaks over " << s.peak_window << ".\n\n";
   o << "| quantity | unit | max | at t (s) | min | at t (s) |\n|---|---|---:|---:|---:|---:|\n";
   for (const HistoryRecorder* h : histories) {
     if (h->name() == "iterations") continue;
@@ -169,7 +126,7 @@ std::string summary_markdown(const RunSummary& s, const CoupledRun& run,
     }
   }
   if (!s.dafs.empty()) {
-    o << "\n| bridge displacement | unit | dynamic peak | static crawl peak | DAF |\n|---|---|---:|---:|---:|\n";
+    o << "\n| bridge response | unit | dynamic peak | static crawl peak | DAF |\n|---|---|---:|---:|---:|\n";
     for (const auto& d : s.dafs) {
       char daf[32] = "-";  // no static response to compare with
       if (const auto value = d.daf()) std::snprintf(daf, sizeof daf, "%.4f", *value);
@@ -194,7 +151,7 @@ std::vector<std::string> write_summary(const std::string& dir, const RunSummary&
     AtomicFile file(json_path);
     std::ostream& j = file.stream();
     j.precision(17);
-    j << "{\n  \"deck\": " << json(s.deck) << ",\n  \"status\": " << json(s.status) << ",\n  \"coupling\": " << json(s.coupling) << ",\n  \"dt_s\": " << s.dt
+    j << "{\n  \"deck\": " << json(s.deck) << ",\n  \"status\": " << json(s.status) << ",\n  \"coupling\": " << json(s.coupling) << ",\n  \"peak_window\": " << json(s.peak_window) << ",\n  \"dt_s\": " << s.dt
       << ",\n  \"steps\": " << s.stats.steps << ",\n  \"wall_s\": " << s.stats.wall_seconds
       << ",\n  \"iterations_mean\": " << static_cast<double>(s.stats.total_iterations) / std::max<long>(1, s.stats.steps)
       << ",\n  \"iterations_max\": " << s.stats.max_iterations << ",\n  \"unconverged_steps\": " << s.stats.unconverged_steps

@@ -21,6 +21,7 @@ class RunHistory final : public VbiObserver {
   RunHistory(std::string name, std::vector<std::pair<HistoryRecorder::Channel, Value>> channels, int every = 1);
   void observe(const CoupledRun& run) override;
   const HistoryRecorder& history() const { return *history_; }
+  void set_peak_window(double t0, double t1) { history_->set_peak_window(t0, t1); }
 
  private:
   std::unique_ptr<HistoryRecorder> history_;
@@ -45,6 +46,7 @@ struct RunSummary {
   CoupledStats stats;
   double dt = 0;
   std::string coupling;
+  std::string peak_window = "the whole run";  // what the peaks and DAFs cover
   // Per bridge displacement channel: the DAF, dynamic_peak / static_peak (the dynamic peak
   // of the static one's sign); none when static_peak is 0.
   struct Daf {

@@ -1,5 +1,7 @@
 #include "plugins/vbi/vehicle.hpp"
 
+#include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 namespace trestle::vbi {
@@ -38,6 +40,19 @@ VehicleModel::VehicleModel(VehicleSpec spec, double g) : spec_(std::move(spec)) 
     return;
   }
 
+  if (s.body_on_tyre) {
+    const WheelSpec& w = s.wheels[0];
+    if (nw != 1 || s.pitch || s.roll || s.trailer || w.x != 0 || w.y != 0 || w.mass != 0 || w.suspension_k != 0 ||
+        w.suspension_c != 0)
+      throw std::invalid_argument("vehicle '" + s.id + "': a sprung mass is one body on one massless tyre under its centre of mass");
+    if (!(s.body_mass > 0 && w.tyre_k > 0)) throw std::invalid_argument("vehicle '" + s.id + "': a sprung mass needs m > 0 and k > 0");
+    dof_names_ = {"bounce"};
+    wheel_dof_[0] = 0;
+    M_ = Eigen::MatrixXd::Constant(1, 1, s.body_mass);
+    C_ = K_ = Eigen::MatrixXd::Zero(1, 1);  // the spring and dashpot are the contact's
+    static_load_[0] = s.body_mass * g;
+    return;
+  }
   // Body DOFs, then one DOF per wheel.
   int n = 0;
   dof_names_.push_back("bounce");
@@ -98,6 +113,14 @@ VehicleModel::VehicleModel(VehicleSpec spec, double g) : spec_(std::move(spec)) 
                                 (s.roll ? "pitch or roll (give an axle a track, or spread the axles)" : "pitch (spread the axles)"));
   const Eigen::VectorXd u = llt.solve(weight);
   for (std::size_t k = 0; k < nw; ++k) static_load_[k] = -s.wheels[k].tyre_k * u[wheel_dof_[k]];
+}
+
+Eigen::VectorXd VehicleModel::rigid_road_frequencies() const {
+  if (n_dofs() == 0) return {};
+  Eigen::MatrixXd K = K_;
+  for (std::size_t k = 0; k < n_wheels(); ++k) K(wheel_dof_[k], wheel_dof_[k]) += spec_.wheels[k].tyre_k;
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> eig(K, M_, Eigen::EigenvaluesOnly);
+  return eig.eigenvalues().cwiseMax(0.0).cwiseSqrt() / (2 * std::numbers::pi);
 }
 
 double VehicleModel::total_mass() const {

@@ -14,7 +14,9 @@
 //   z - h theta - (x - h) theta2 + y phi2
 // (x still measured from the tractor's centre of mass, the vehicle straight).
 // A moving force has no DOFs (its wheels press with constant loads); a moving mass rides on
-// the deck without a tyre (rigid contact).
+// the deck without a tyre (rigid contact). A sprung mass (Biggs' model) is a body on its tyre
+// spring-dashpot alone: its one wheel has no mass and no DOF of its own, so the contact acts
+// on the body's bounce.
 
 #include <Eigen/Dense>
 #include <optional>
@@ -59,6 +61,9 @@ struct VehicleSpec {
   ContactKind contact = ContactKind::tyre;
   std::vector<WheelSpec> wheels;
   std::optional<TrailerSpec> trailer;  // tractor_semitrailer (needs pitch and roll)
+  // sprung_mass: one wheel under the centre of mass, its tyre spring-dashpot joining the body
+  // to the road (no suspension, no wheel mass, no pitch or roll).
+  bool body_on_tyre = false;
 };
 
 class VehicleModel {
@@ -74,7 +79,8 @@ class VehicleModel {
   const Eigen::MatrixXd& M() const { return M_; }
   const Eigen::MatrixXd& C() const { return C_; }
   const Eigen::MatrixXd& K() const { return K_; }
-  // DOF of wheel k's mass, or -1 (force and rigid contacts have none).
+  // DOF of wheel k's mass (a sprung mass's: the body's bounce), or -1 (force and rigid
+  // contacts have none).
   int wheel_dof(std::size_t k) const { return wheel_dof_[k]; }
   // Static wheel load (compression, N) on a flat rigid road.
   double static_load(std::size_t k) const { return static_load_[k]; }
@@ -87,6 +93,9 @@ class VehicleModel {
   // Static displacement of the DOFs when the tyres stand on road elevations z_road (one per
   // wheel), the vehicle's own weight being already balanced at z_road = 0.
   Eigen::VectorXd settle(const Eigen::VectorXd& z_road) const;
+  // Natural frequencies (Hz, ascending) of the vehicle standing on a rigid road, its tyres
+  // grounded and dashpots ignored; empty for vehicles without DOFs.
+  Eigen::VectorXd rigid_road_frequencies() const;
 
  private:
   VehicleSpec spec_;

@@ -1,0 +1,83 @@
+#include "influence_command.hpp"
+
+#include <cstdio>
+#include <iostream>
+
+#include "core/dof_map.hpp"
+#include "io/csv_writer.hpp"
+#include "io/deck.hpp"
+#include "io/recorders.hpp"
+#include "io/svg_plot.hpp"
+#include "io/vtk/surface_file.hpp"
+#include "plugins/vbi/influence.hpp"
+#include "reports.hpp"
+
+namespace trestle::app {
+
+namespace {
+
+std::vector<std::string> write_line(const std::string& dir, const vbi::InfluenceResult& r, bool paraview, double deck_z) {
+  std::vector<std::string> files;
+  std::vector<std::string> header{"position_m"};
+  for (std::size_t k = 0; k < r.channels.size(); ++k) header.push_back(r.channels[k] + "_" + r.units[k]);
+  CsvWriter lines(dir + "/influence_" + r.id + ".csv", header);
+  for (std::size_t i = 0; i < r.positions.size(); ++i) {
+    lines.cell(r.positions[i]);
+    for (double v : r.values[i]) lines.cell(v);
+    lines.end_row();
+  }
+  files.push_back(lines.close());
+  CsvWriter env(dir + "/envelope_" + r.id + ".csv", {"channel", "unit", "max", "at_m", "min", "at_m"});
+  for (const auto& e : vbi::envelope(r)) {
+    env.cell(e.channel).cell(e.unit).cell(e.max).cell(e.at_max).cell(e.min).cell(e.at_min);
+    env.end_row();
+  }
+  files.push_back(env.close());
+  std::vector<PlotSeries> series;
+  for (std::size_t k = 0; k < r.channels.size(); ++k) {
+    PlotSeries s{r.channels[k], r.units[k] + (r.load == "unit" ? " per N" : ""), r.positions, {}};
+    for (const auto& row : r.values) s.y.push_back(row[k]);
+    series.push_back(std::move(s));
+  }
+  files.push_back(write_svg_plot(dir + "/influence_" + r.id + ".svg", "Influence lines '" + r.id + "' (load: " + r.load + ")",
+                                 "position (m)", series));
+  if (paraview && !r.surface.empty()) {
+    const std::string path = dir + "/paraview/influence_" + r.id + ".vtp";
+    write_surface_file(path, r.surface_x, r.surface_y, deck_z, r.channels, r.surface);
+    files.push_back(path);
+  }
+  return files;
+}
+
+}  // namespace
+
+int run_influence_command(const std::string& deck_path, const std::string& out_dir, bool paraview,
+                          const Registries& registries) {
+  const Deck deck = read_deck(deck_path, registries);
+  const DofMap map(*deck.model);
+  print_model_summary(std::cout, deck, map);
+  const auto recorders = make_recorders(deck, map, {});
+  const auto results = vbi::compute_influence(deck, map, recorders);
+  if (results.empty())
+    throw InputError({deck_path, 0, 0}, "the deck has no <analysis><influence><line .../></influence>: nothing to compute");
+  if (results.front().channels.empty())
+    throw InputError({deck_path, 0, 0}, "the deck records no response with an influence line: add a node_history of "
+                                        "displacement, a reaction_history or element_forces to <recorders>");
+  for (const RecorderSpec& r : deck.recorders)
+    if (r.type == "node_history" && r.quantity != "displacement")
+      std::printf("note: recorder '%s' records %s, which has no influence line; left out\n", r.name.c_str(), r.quantity.c_str());
+  const double deck_z = deck.model->nodes().empty() ? 0.0 : deck.model->nodes().front().x[2];
+  for (const auto& r : results) {
+    std::printf("\nInfluence line '%s' (load %s): %zu positions from %g to %g m\n", r.id.c_str(), r.load.c_str(),
+                r.positions.size(), r.positions.front(), r.positions.back());
+    std::printf("| response | unit | max | at (m) | min | at (m) |\n|---|---|---:|---:|---:|---:|\n");
+    for (const auto& e : vbi::envelope(r))
+      std::printf("| %s | %s | %.6g | %.4g | %.6g | %.4g |\n", e.channel.c_str(), e.unit.c_str(), e.max, e.at_max, e.min,
+                  e.at_min);
+    if (out_dir.empty()) continue;
+    for (const auto& f : write_line(out_dir, r, paraview, deck_z)) std::cout << "  wrote " << f << "\n";
+  }
+  return 0;
+}
+
+}  // namespace trestle::app

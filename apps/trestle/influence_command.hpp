@@ -1,0 +1,13 @@
+#pragma once
+#include <string>
+
+#include "core/registries.hpp"
+
+namespace trestle::app {
+// trestle influence DECK [--out DIR]: the influence lines of the deck's <analysis><influence>
+// for every recorded response with a static counterpart; prints each line's envelope and writes
+// DIR/influence_ID.csv, DIR/envelope_ID.csv, DIR/influence_ID.svg and, for a surface,
+// DIR/paraview/influence_ID.vtp.
+int run_influence_command(const std::string& deck_path, const std::string& out_dir, bool paraview,
+                          const Registries& registries);
+}  // namespace trestle::app

@@ -1,0 +1,14 @@
+#pragma once
+#include <string>
+#include <vector>
+
+#include "core/registries.hpp"
+
+namespace trestle::app {
+// trestle static DECK [--out DIR] [--travel D ...]: the deck's nodal loads, and the static
+// wheel loads of its <vehicle>s standing where each has travelled D m beyond its start
+// (default 0: at its start). One travel writes DIR/displacements.csv and reactions.csv;
+// several write one folder each, DIR/travel_D/.
+int run_static_command(const std::string& deck_path, const std::string& out_dir, const std::vector<double>& travel,
+                       const Registries& registries);
+}  // namespace trestle::app

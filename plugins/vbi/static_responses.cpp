@@ -1,0 +1,110 @@
+#include "plugins/vbi/static_responses.hpp"
+
+#include <cmath>
+
+#include "core/assembly.hpp"
+#include "solvers/cholmod_factor.hpp"
+#include "solvers/static_solver.hpp"
+
+namespace trestle::vbi {
+
+class StaticResponses::View final : public ResponseView {
+ public:
+  explicit View(const Eigen::VectorXd& u) : u_(u) {}
+  double displacement(int eq) const override { return eq >= 0 ? u_[eq] : 0.0; }
+  double velocity(int) const override { return 0; }
+  double acceleration(int) const override { return 0; }
+
+ private:
+  const Eigen::VectorXd& u_;
+};
+
+struct StaticResponses::Factor {
+  CholmodFactor K;
+};
+
+StaticResponses::StaticResponses(const Model& model, const DofMap& map)
+    : map_(map), factor_(std::make_unique<Factor>()), view_(std::make_unique<View>(u_)) {
+  factor_stiffness(assemble(model, map, MatrixKind::stiffness), map, factor_->K);
+  f_.setZero(static_cast<Eigen::Index>(map.n_free()));
+}
+
+StaticResponses::~StaticResponses() = default;
+
+const ResponseView& StaticResponses::solve(const SparseLoad& load, double t) {
+  f_.setZero(static_cast<Eigen::Index>(map_.n_free()));
+  load.scatter(f_);
+  factor_->K.solve(f_, u_);
+  load_ = load;
+  view_->step = ++count_;
+  view_->t = t;
+  view_->load = &load_;
+  return *view_;
+}
+
+std::size_t add_static_wheel_loads(const DofMap& map, const VbiProblem& problem,
+                                   const std::function<double(std::size_t)>& travelled, SparseLoad& load) {
+  DeckPoint point;
+  std::size_t on_deck = 0;
+  for (std::size_t v = 0; v < problem.vehicles.size(); ++v) {
+    const VehiclePlacement& p = problem.vehicles[v];
+    const double d = travelled(v);
+    for (std::size_t k = 0; k < p.model->n_wheels(); ++k) {
+      p.wheel_lanes[k]->locate(p.wheel_position_travelled(k, d), point);
+      if (!point.on_deck()) continue;
+      add_deck_point_force(map, point, p.model->static_load(k), load);
+      ++on_deck;
+    }
+  }
+  return on_deck;
+}
+
+std::vector<double> crawl_static_peaks(const Model& model, const DofMap& map, const VbiProblem& problem,
+                                       std::pair<double, double> window, int samples,
+                                       const std::vector<ChannelValue>& channels) {
+  StaticResponses statics(model, map);
+  const TransientLoads other(model, map, CouplingSettings::gravity);
+  SparseLoad load;
+  // The static solution at time t: the deck's own loads at t, and every wheel on the deck
+  // pressing with its static load where the run puts it at t.
+  auto static_at = [&](double t) -> const ResponseView& {
+    other.evaluate(t, load);
+    add_static_wheel_loads(map, problem, [&](std::size_t v) { return problem.vehicles[v].travelled(t); }, load);
+    return statics.solve(load, t);
+  };
+  const auto [t0, t1] = window;
+  const auto instant = [&, t0 = t0, t1 = t1](int j) { return samples > 1 ? t0 + (t1 - t0) * j / (samples - 1) : t0; };
+  const std::size_t n = channels.size();
+  std::vector<std::vector<double>> sampled(n, std::vector<double>(static_cast<std::size_t>(samples), 0.0));
+  for (int j = 0; j < samples; ++j) {
+    const ResponseView& x = static_at(instant(j));
+    for (std::size_t i = 0; i < n; ++i) sampled[i][static_cast<std::size_t>(j)] = channels[i](x);
+  }
+  // Each peak lies within a sample of a sample that is a local extreme of |value|: golden-section
+  // search between its neighbours (to 1e-9 of that interval), for every such sample, so that a
+  // peak between two samples is found wherever it falls.
+  const double g = (std::sqrt(5.0) - 1) / 2;
+  std::vector<double> peak(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::vector<double>& u_i = sampled[i];
+    for (int j = 0; j < samples; ++j) {
+      const double here = std::abs(u_i[static_cast<std::size_t>(j)]);
+      if (here > std::abs(peak[i])) peak[i] = u_i[static_cast<std::size_t>(j)];
+      const double before = j > 0 ? std::abs(u_i[static_cast<std::size_t>(j - 1)]) : -1.0;
+      const double after = j + 1 < samples ? std::abs(u_i[static_cast<std::size_t>(j + 1)]) : -1.0;
+      if (here == 0 || here < before || here <= after) continue;  // not a local extreme (ties: the last)
+      const auto size = [&](double t) { return std::abs(channels[i](static_at(t))); };
+      double a = instant(std::max(j - 1, 0)), b = instant(std::min(j + 1, samples - 1));
+      double c = b - g * (b - a), d = a + g * (b - a), fc = size(c), fd = size(d);
+      for (int it = 0; it < 45; ++it) {
+        if (fc > fd) b = d, d = c, fd = fc, c = b - g * (b - a), fc = size(c);
+        else a = c, c = d, fc = fd, d = a + g * (b - a), fd = size(d);
+      }
+      const double x = channels[i](static_at(0.5 * (a + b)));
+      if (std::abs(x) > std::abs(peak[i])) peak[i] = x;
+    }
+  }
+  return peak;
+}
+
+}  // namespace trestle::vbi

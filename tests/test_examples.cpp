@@ -1,7 +1,10 @@
 // Every example deck reads, and its headline numbers match independent results.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <tuple>
 #include <numbers>
 
 #include "core/dof_map.hpp"
@@ -10,9 +13,15 @@
 #include "fryba.hpp"
 #include "io/recorders.hpp"
 #include "solvers/transient.hpp"
-#include "test_support.hpp"
+#include "io/transient_setup.hpp"
+#include "plugins/vbi/bridge_dafs.hpp"
+#include "plugins/vbi/influence.hpp"
+#include "plugins/vbi/peak_window.hpp"
+#include "plugins/vbi/static_vehicles.hpp"
+#include "test_support_vbi.hpp"
 
 using namespace trestle;
+using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
 namespace {
@@ -86,4 +95,84 @@ TEST_CASE("examples/moving-force: midspan deflection against Fryba's series whil
     peak_exact = std::min(peak_exact, -beam.deflection(P, v, 5.0, row[0]));
   }
   CHECK_THAT(peak, WithinRel(peak_exact, 2e-3));
+}
+
+TEST_CASE("examples/highway-bridge: influence lines, the parked truck and the crossing's DAFs of its README") {
+  const auto& reg = test::with_vbi();
+  const Deck d = read_deck(test::source_path("examples/highway-bridge/highway-bridge.xml"), reg);
+  const DofMap map(*d.model);
+  const auto recs = make_recorders(d, map, {});
+  const auto lines = vbi::compute_influence(d, map, recs);
+  REQUIRE(lines.size() == 2);
+  const auto& unit = lines[0];
+  const auto& truck = lines[1];
+  const auto col = [](const vbi::InfluenceResult& r, const std::string& name) {
+    const auto it = std::find(r.channels.begin(), r.channels.end(), name);
+    REQUIRE(it != r.channels.end());
+    return static_cast<std::size_t>(it - r.channels.begin());
+  };
+  const auto uz = col(unit, "midspan:deck.2.31_uz"), my2 = col(unit, "girder:deck.L2.30_My2"),
+             pier = col(unit, "pier:deck.2.21_reaction_uz");
+  // A unit load over the pier, 0.75 m from girder 2 and 1.75 m from girder 3: 0.7 of it on
+  // girder 2's support node, straight into the pier.
+  CHECK_THAT(unit.values[60][pier], WithinRel(0.7, 1e-12));
+  CHECK(unit.positions[60] == 30);
+  // The README's table (printed to 4 digits).
+  const auto ue = vbi::envelope(unit), te = vbi::envelope(truck);
+  CHECK_THAT(ue[uz].min, WithinRel(-1.166e-08, 5e-4));
+  CHECK_THAT(ue[my2].min, WithinRel(-2.729, 5e-4));
+  CHECK_THAT(ue[pier].max, WithinRel(0.7004, 5e-4));
+  CHECK_THAT(te[uz].min, WithinRel(-3.879e-3, 5e-4));
+  CHECK_THAT(te[uz].at_min, WithinAbs(57.1, 0.01));
+  CHECK_THAT(te[my2].min, WithinRel(-613.1e3, 5e-4));
+  CHECK_THAT(te[pier].max, WithinRel(206.2e3, 5e-4));
+
+  // The parked truck: trestle static's deflection is the truck's influence line there.
+  const Deck parked = read_deck(test::source_path("examples/highway-bridge/parked-truck.xml"), reg);
+  const DofMap pmap(*parked.model);
+  const auto p = vbi::solve_static_with_vehicles(*parked.model, pmap, *parked.model->find_extension<vbi::VbiProblem>(), {0.0});
+  const auto at = static_cast<std::size_t>(std::lround((57.104615 - truck.positions[0]) / 0.5));
+  CHECK_THAT(dof_value(pmap, p[0].result.displacement, parked.model->node_index("@50,-2.5,0"), Dof::uz),
+             WithinRel(truck.values[at][uz], 1e-9));
+  CHECK(p[0].wheels_on_deck == 10);
+
+  // The crossing, iterative and monolithic: the same DAFs (to 1e-6), those of the README, and
+  // static crawl peaks at least the influence lines' (which sample every 0.5 m) and within 0.1 %.
+  auto dafs = [&](const std::string& coupling) {
+    std::ifstream in(test::source_path("examples/highway-bridge/highway-bridge.xml"));
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    text.replace(text.find("coupling=\"iterative\""), 20, "coupling=\"" + coupling + "\"");
+    const Deck c = read_deck_text(test::source_path("examples/highway-bridge/highway-bridge.xml"), text, reg);
+    const DofMap m(*c.model);
+    const auto& problem = *c.model->find_extension<vbi::VbiProblem>();
+    const TransientSettings s = transient_settings(c, m, resolve_rayleigh(c, m));
+    auto r = make_recorders(c, m, resolve_rayleigh(c, m));
+    const auto w = vbi::peak_interval(problem, s);
+    std::vector<StepObserver*> obs;
+    for (auto& x : r) x->set_peak_window(w.first, w.second), obs.push_back(x.get());
+    vbi::CoupledRun(*c.model, m, problem, s).run(obs, {});
+    return vbi::bridge_dafs(c, m, problem, r, w);
+  };
+  const auto it = dafs("iterative"), mono = dafs("monolithic");
+  REQUIRE(it.size() == mono.size());
+  auto find = [](const std::vector<vbi::RunSummary::Daf>& v, const std::string& name) {
+    for (const auto& x : v)
+      if (x.channel == name) return x;
+    FAIL("no DAF of " << name);
+    return v.front();
+  };
+  for (const char* name : {"midspan:deck.2.31_uz", "girder:deck.L2.30_My2", "pier:deck.2.21_reaction_uz"}) {
+    CHECK_THAT(*find(it, name).daf(), WithinRel(*find(mono, name).daf(), 1e-6));
+  }
+  CHECK_THAT(*find(it, "midspan:deck.2.31_uz").daf(), WithinAbs(1.110, 5e-4));
+  CHECK_THAT(*find(it, "girder:deck.L2.30_My2").daf(), WithinAbs(1.115, 5e-4));
+  CHECK_THAT(*find(it, "pier:deck.2.21_reaction_uz").daf(), WithinAbs(1.059, 5e-4));
+  CHECK_THAT(find(it, "girder:deck.L2.30_My2").dynamic_peak, WithinRel(-683.6e3, 5e-4));
+  CHECK_THAT(find(it, "pier:deck.2.21_reaction_uz").dynamic_peak, WithinRel(218.4e3, 5e-4));
+  for (const auto& [name, k, lo] : {std::tuple{"midspan:deck.2.31_uz", uz, true}, std::tuple{"girder:deck.L2.30_My2", my2, true},
+                                    std::tuple{"pier:deck.2.21_reaction_uz", pier, false}}) {
+    const double crawl = find(it, name).static_peak, line = lo ? te[k].min : te[k].max;
+    CHECK(std::abs(crawl) >= std::abs(line) * (1 - 1e-12));
+    CHECK_THAT(crawl, WithinRel(line, 1e-3));
+  }
 }

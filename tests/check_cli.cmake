@@ -146,4 +146,23 @@ if(NOT rc EQUAL 0 OR NOT out MATCHES "4 of 4 wheels on the deck, 0.443804 kN" OR
   message(FATAL_ERROR "trestle static lab-crossing.xml --travel 2: expected the car's four wheels on the deck, got:\n${out}\n${err}")
 endif()
 
+# 10. trestle influence writes each line's CSV, envelope, plot and (a surface) ParaView file.
+set(il_out "${bad_dir}/trestle-check-cli-${tag}-influence")
+run_trestle(influence "${SOURCE}/examples/highway-bridge/highway-bridge.xml" --out "${il_out}")
+foreach(f influence_unit.csv envelope_unit.csv influence_unit.svg paraview/influence_unit.vtp influence_truck.csv
+          envelope_truck.csv influence_truck.svg)
+  if(NOT rc EQUAL 0 OR NOT EXISTS "${il_out}/${f}")
+    message(FATAL_ERROR "trestle influence highway-bridge.xml: expected ${f} and exit code 0, got '${rc}'\n${out}\n${err}")
+  endif()
+endforeach()
+file(READ "${il_out}/envelope_truck.csv" envelope)
+file(REMOVE_RECURSE "${il_out}")
+if(NOT envelope MATCHES "pier:deck.2.21_reaction_uz,N,")
+  message(FATAL_ERROR "trestle influence: envelope_truck.csv lacks the pier reaction:\n${envelope}")
+endif()
+run_trestle(influence "${lab}/lab-crossing.xml")
+if(NOT rc EQUAL 2 OR NOT err MATCHES "no <analysis><influence>")
+  message(FATAL_ERROR "trestle influence <deck without influence>: expected exit code 2 and a message, got '${rc}'\n${err}")
+endif()
+
 message(STATUS "trestle command line: all checks passed")

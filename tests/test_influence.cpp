@@ -274,3 +274,17 @@ TEST_CASE("grillage spans: a support line at every span end, so a two-span deck 
   CHECK_THAT(total, WithinRel(6000, 1e-12));
   CHECK_THAT(middle, WithinRel(6000 * a * (3 * L * L - a * a) / (2 * L * L * L), 1e-9));
 }
+
+TEST_CASE("beam_line in 3D: frame3d members, pins that restrain torsion, PL^3 / 48 EI at midspan") {
+  const Deck d = vbi_deck("<trestle version=\"1\"><model dimension=\"3\">\n"
+                          "<material id=\"steel\" E=\"2e11\" nu=\"0.3\" density=\"7850\"/>\n"
+                          "<section id=\"s\" A=\"0.02\" Iy=\"6.666666666666667e-05\" Iz=\"1e-5\" J=\"2e-5\"/>\n"
+                          "<beam_line id=\"b\" length=\"10\" n_div=\"8\" material=\"steel\" section=\"s\">"
+                          "<support x=\"0\" type=\"pin\"/><support x=\"10\" type=\"roller\" fix=\"ux\"/>"
+                          "<station name=\"mid\" x=\"5\"/></beam_line>\n"
+                          "<nodal_load node=\"b.mid\" fz=\"-1000\"/></model></trestle>\n");
+  CHECK(d.model->elements().front()->type() == "frame3d");
+  const DofMap map(*d.model);
+  const StaticResult s = solve_static(*d.model, map);
+  CHECK_THAT(dof_value(map, s.displacement, d.model->node_index("b.mid"), Dof::uz), WithinRel(-1000.0 * 1000 / (48 * EI), 1e-12));
+}

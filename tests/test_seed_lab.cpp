@@ -11,6 +11,9 @@
 
 #include "apps/trestle/study_runner.hpp"
 #include "core/interrupt.hpp"
+#include "io/recorders.hpp"
+#include "io/transient_setup.hpp"
+#include "plugins/vbi/vbi_results.hpp"
 #include "test_support_vbi.hpp"
 
 using namespace trestle;
@@ -152,5 +155,45 @@ TEST_CASE("an interrupted study reports its cases as interrupted, not with parti
   for (const auto& o : outcomes) {
     CHECK_FALSE(o.ok);
     CHECK(o.message.find("interrupted") != std::string::npos);
+  }
+}
+
+TEST_CASE("a study tabulates a DAF (peak=\"daf\"), as a run of the case's deck computes it") {
+  const fs::path dir = fs::temp_directory_path() / "trestle_test_study_daf";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path file = dir / "daf.xml";
+  std::ofstream(file) << "<study version=\"1\" name=\"daf\" deck=\"" << test::source_path("examples/seed-lab/lab-crossing.xml")
+                      << "\">\n  <parameter name=\"speed\" unit=\"m/s\" element=\"//vehicle[@id='car']\" attribute=\"speed\""
+                         " values=\"1.0 1.5\"/>\n"
+                         "  <result name=\"daf\" history=\"midspan\" peak=\"daf\"/>\n"
+                         "  <result name=\"no_daf\" history=\"midspan_acc\" peak=\"daf\"/>\n</study>\n";
+  const StudySpec study = read_study(file.string());
+  const auto cases = write_case_decks(study, (dir / "daf").string());
+  const auto outcomes = app::run_study_cases(study, cases, 2, registries(), false);
+  // An acceleration has no static counterpart: the case fails, saying so.
+  CHECK_FALSE(outcomes[0].ok);
+  CHECK(outcomes[0].message.find("static counterpart") != std::string::npos);
+  // Without it, each case's DAF is dynamic peak / static crawl peak of a run of its deck.
+  std::ofstream(file) << "<study version=\"1\" name=\"daf\" deck=\"" << test::source_path("examples/seed-lab/lab-crossing.xml")
+                      << "\">\n  <parameter name=\"speed\" unit=\"m/s\" element=\"//vehicle[@id='car']\" attribute=\"speed\""
+                         " values=\"1.0 1.5\"/>\n"
+                         "  <result name=\"daf\" history=\"midspan\" peak=\"daf\"/>\n</study>\n";
+  const StudySpec good = read_study(file.string());
+  const auto good_cases = write_case_decks(good, (dir / "daf").string());
+  const auto results = app::run_study_cases(good, good_cases, 2, registries(), false);
+  for (std::size_t k = 0; k < good_cases.size(); ++k) {
+    REQUIRE(results[k].ok);
+    const Deck d = read_deck(good_cases[k].deck_path, registries());
+    const DofMap map(*d.model);
+    const auto& problem = *d.model->find_extension<vbi::VbiProblem>();
+    const RayleighDamping rayleigh = resolve_rayleigh(d, map);
+    const TransientSettings s = transient_settings(d, map, rayleigh);
+    auto recs = make_recorders(d, map, rayleigh);
+    std::vector<StepObserver*> obs{recs[0].get()};
+    vbi::CoupledRun(*d.model, map, problem, s).run(obs, {});
+    const auto statics = vbi::crawl_static_peaks(*d.model, map, problem, s, {map.equation(d.recorders[0].node, Dof::uz)});
+    CHECK_THAT(results[k].results[0], WithinRel(recs[0]->peaks()[0].min / statics[0], 1e-12));
+    CHECK(results[k].results[0] > 1.0);
   }
 }

@@ -1,5 +1,6 @@
 #include "influence_command.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
@@ -37,7 +38,8 @@ std::vector<std::string> write_line(const std::string& dir, const vbi::Influence
   for (std::size_t k = 0; k < r.channels.size(); ++k) {
     PlotSeries s{r.channels[k], r.units[k] + (r.load == "unit" ? " per N" : ""), r.positions, {}};
     for (const auto& row : r.values) s.y.push_back(row[k]);
-    series.push_back(std::move(s));
+    // A channel the load never moves (a frame's axial force under vertical loads) gets no panel.
+    if (std::any_of(s.y.begin(), s.y.end(), [](double v) { return v != 0; })) series.push_back(std::move(s));
   }
   files.push_back(write_svg_plot(dir + "/influence_" + r.id + ".svg", "Influence lines '" + r.id + "' (load: " + r.load + ")",
                                  "position (m)", series));

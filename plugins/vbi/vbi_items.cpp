@@ -418,7 +418,8 @@ Schema vehicle_schema() {
   s.add(ParamSpec::real("acceleration", "m/s^2", "Constant acceleration (negative: braking, until the vehicle stops; it then stays).")
             .defaults_to("0"));
   s.add(ParamSpec::real("start", "m", "Distance travelled by the centre of mass at t = 0, counted from where the vehicle enters the lane "
-                                      "(forward: the lane's start; backward: its end); negative: on the approach road.").defaults_to("0"));
+                                      "(forward: the lane's start; backward: its end); negative: on the approach road. trestle static parks the "
+                                      "vehicle here on its static axle loads (--travel D: D m further on).").defaults_to("0"));
   s.add(ParamSpec::choice("direction", {"forward", "backward"}, "forward: from the lane's start (from, or the grillage's x origin) to its "
                                                                "end; backward: from its end to its start, start counted from the end, "
                                                                "the vehicle's left on the deck's right.").defaults_to("forward"));

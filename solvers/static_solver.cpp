@@ -35,6 +35,11 @@ StaticResult solve_static(const Model& model, const DofMap& map) {
   r.displacement = factor.solve(assemble_loads(model, map));
   r.reaction = assemble_fixed_free(model, map, MatrixKind::stiffness) * r.displacement -
                assemble_fixed_loads(model, map);
+  check_static_result(model, map, r);
+  return r;
+}
+
+void check_static_result(const Model& model, const DofMap& map, const StaticResult& r) {
   // A stiffness too small for the loads (an E or an I in the wrong units, a near-mechanism) or a
   // load near the largest double gives a displacement no structure has, or one that overflows.
   const std::string advice = "the stiffness is too small for the loads; check E, A, I and the loads, and their units";
@@ -43,7 +48,6 @@ StaticResult solve_static(const Model& model, const DofMap& map) {
                  "the static displacement", advice);
   check_solution(r.reaction, 0, [&map](Eigen::Index i) { return map.describe(map.fixed_dof(static_cast<std::size_t>(i))); },
                  "the support reaction", advice);
-  return r;
 }
 
 double dof_value(const DofMap& map, const Eigen::VectorXd& free_values, std::size_t node, Dof dof) {

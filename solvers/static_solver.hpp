@@ -18,6 +18,11 @@ struct StaticResult {
 // stiffness at all.
 StaticResult solve_static(const Model& model, const DofMap& map);
 
+// Throws SolverError naming the node and DOF when a displacement is not finite or beyond the
+// divergence bound (1e6 x the model's size, solvers/response_guard.hpp), or a reaction is not
+// finite: the stiffness is far too small for the loads, or a load is near the largest double.
+void check_static_result(const Model& model, const DofMap& map, const StaticResult& r);
+
 // Checks that every free DOF has stiffness and that K is positive definite, and returns its
 // factor. Shared by the static and modal solvers so that both explain a mechanism the same way.
 // K may be stored by its lower triangle, and may be over a block of the equations (`eqs`).

@@ -1,5 +1,6 @@
 #include "core/interrupt.hpp"
 
+#include <array>
 #include <atomic>
 #include <csignal>
 
@@ -12,9 +13,21 @@ namespace {
 std::atomic<int> requested{0};
 static_assert(std::atomic<int>::is_always_lock_free);
 
+std::array<std::atomic<ForcedStopCleanup>, 8> cleanups{};
+static_assert(std::atomic<ForcedStopCleanup>::is_always_lock_free);
+
+// A second signal: the user insists. Remove what would be left half-done, then end as the
+// signal's default action does (the shell sees 128 + signal).
+void stop_at_once(int signal) {
+  for (auto& c : cleanups)
+    if (ForcedStopCleanup f = c.load()) f(signal);
+  std::signal(signal, SIG_DFL);
+  std::raise(signal);  // delivered as soon as this handler returns
+}
+
 extern "C" void record_signal(int signal) {
+  if (requested.load(std::memory_order_relaxed) != 0) return stop_at_once(signal);
   requested.store(signal, std::memory_order_relaxed);
-  std::signal(signal, SIG_DFL);  // a second Ctrl-C ends a run that does not stop
 }
 
 }  // namespace
@@ -22,6 +35,22 @@ extern "C" void record_signal(int signal) {
 void install_interrupt_handlers() {
   std::signal(SIGINT, record_signal);
   std::signal(SIGTERM, record_signal);
+}
+
+void add_forced_stop_cleanup(ForcedStopCleanup cleanup) {
+  for (auto& c : cleanups)
+    if (c.load() == cleanup) return;
+  for (auto& c : cleanups) {
+    ForcedStopCleanup empty = nullptr;
+    if (c.compare_exchange_strong(empty, cleanup)) return;
+  }
+}
+
+void remove_forced_stop_cleanup(ForcedStopCleanup cleanup) {
+  for (auto& c : cleanups) {
+    ForcedStopCleanup expected = cleanup;
+    c.compare_exchange_strong(expected, nullptr);
+  }
 }
 
 int interrupt_signal() { return requested.load(std::memory_order_relaxed); }

@@ -4,6 +4,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/errors.hpp"
+
 namespace trestle {
 
 CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& header)
@@ -37,7 +39,7 @@ CsvWriter& CsvWriter::cell(double value) {
 void CsvWriter::end_row() {
   out_ << '\n';
   row_started_ = false;
-  if (!out_) throw std::runtime_error("error writing '" + path() + "'");
+  if (!out_) throw OutputError("cannot write '" + path() + "'" + file_.failure());
 }
 
 std::string CsvWriter::close() {

@@ -36,6 +36,18 @@ std::string HistoryRecorder::write_csv(const std::string& dir) const {
   return w.close();
 }
 
+double HistoryRecorder::csv_bytes_bound(long n_steps) const {
+  const double rows = static_cast<double>(n_steps / every_ + 2), header = 64.0 * static_cast<double>(channels_.size() + 1);
+  return rows * 26.0 * static_cast<double>(channels_.size() + 1) + header + 4096.0;
+}
+
+double final_writes_bound(const std::vector<const HistoryRecorder*>& histories, long n_steps, long frames) {
+  double bytes = 65536.0 + 600.0 * static_cast<double>(frames);  // a few collections, each old and new at once
+  for (const HistoryRecorder* h : histories)
+    bytes += h->csv_bytes_bound(n_steps) + 400.0 * static_cast<double>(h->channels().size());
+  return bytes;
+}
+
 namespace {
 
 std::string quantity_unit(const std::string& quantity, Dof d) {

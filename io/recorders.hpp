@@ -39,6 +39,9 @@ class HistoryRecorder final : public StepObserver {
   const std::vector<std::vector<double>>& rows() const { return rows_; }
   // Writes DIR/NAME.csv; returns its path.
   std::string write_csv(const std::string& dir) const;
+  // The most bytes DIR/NAME.csv takes after `n_steps` steps (26 characters a number, 24 is the
+  // longest a double prints as with 17 digits), plus a file system block.
+  double csv_bytes_bound(long n_steps) const;
 
  private:
   std::string name_;
@@ -52,6 +55,10 @@ class HistoryRecorder final : public StepObserver {
 // refer to the deck's model (element force channels hold its elements): keep the deck alive.
 std::vector<std::unique_ptr<HistoryRecorder>> make_recorders(const Deck& deck, const DofMap& map,
                                                             const RayleighDamping& rayleigh);
+
+// The most bytes the final writes of a run take: the histories' CSV files, their peaks and
+// summaries (400 bytes a channel), `frames` entries of .pvd collections, and 64 KiB besides.
+double final_writes_bound(const std::vector<const HistoryRecorder*>& histories, long n_steps, long frames);
 
 // Writes peaks.csv (one row per channel) and returns its path.
 std::string write_peaks_csv(const std::string& dir, const std::vector<std::unique_ptr<HistoryRecorder>>& recorders);

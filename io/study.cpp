@@ -238,8 +238,7 @@ std::vector<StudyCase> write_case_decks(const StudySpec& study, const std::strin
     char file[32];
     std::snprintf(file, sizeof file, "case_%03zu.xml", c.index);
     c.deck_path = (fs::path(dir) / file).string();
-    const std::string temporary = temporary_name_for(c.deck_path);
-    publish_file(temporary, c.deck_path, doc.save_file(temporary.c_str(), "  "));
+    save_xml_file(doc, c.deck_path);
     cases.push_back(std::move(c));
   }
   return cases;

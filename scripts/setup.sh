@@ -6,6 +6,7 @@ cd "$(dirname "$0")/.."
 
 packages=(cmake g++ make libeigen3-dev libsuitesparse-dev libspectra-dev libpugixml-dev
           libvtk9-dev libcli11-dev catch2 python3-matplotlib)
+packages+=(mount util-linux)  # tests/check_full_disk.sh mounts a tmpfs in a mount namespace of its own
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -26,6 +26,7 @@ trestle_test(test_vbi)
 target_link_libraries(test_vbi PRIVATE trestle::vbi)
 trestle_test(test_roughness)
 trestle_test(test_robustness)
+trestle_test(test_run_folder)
 target_link_libraries(test_roughness PRIVATE trestle::vbi)
 
 # The committed deck reference must equal what the program generates.
@@ -68,3 +69,11 @@ add_test(NAME "two runs of a rough-road crossing write identical files"
 add_test(NAME "an interrupted run writes what it has and exits 130 or 143"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_interrupt.sh $<TARGET_FILE:trestle> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/interrupt)
+# The output folder: concurrent runs refused, a killed rerun, a signal during the final writes,
+# a second SIGINT; and a disk that fills (a tmpfs in a mount namespace, skipped without root).
+add_test(NAME "an output folder holds one run, marked complete or partial"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_output_folder.sh $<TARGET_FILE:trestle>
+                 ${CMAKE_CURRENT_BINARY_DIR}/output_folder)
+add_test(NAME "a full disk stops the run and keeps the histories and the summary"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_full_disk.sh $<TARGET_FILE:trestle> ${CMAKE_CURRENT_BINARY_DIR}/full_disk)
+set_tests_properties("a full disk stops the run and keeps the histories and the summary" PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:")

@@ -1,5 +1,7 @@
 # Two runs of one rough-road crossing write byte-identical files: every CSV, the summaries
-# and the ParaView series. Only summary.json's wall time may differ, and is left out.
+# and the ParaView series. Only summary.json's wall time may differ, and is left out, and the
+# run marker and lock, which name their run (pid, start time): of these the lists of files and
+# the results are compared.
 set(lab ${SOURCE}/examples/seed-lab)
 file(READ ${lab}/lab-crossing.xml deck)
 string(REPLACE "file=\"lab-plate-model.xml\"" "file=\"${lab}/lab-plate-model.xml\"" deck "${deck}")
@@ -31,6 +33,13 @@ foreach(name ${written})
   endif()
   file(READ ${WORK}/a/${name} first HEX)
   file(READ ${WORK}/b/${name} second HEX)
+  if(name STREQUAL ".trestle-lock")
+    continue()  # the holder of the run: its pid and start time
+  endif()
+  if(name STREQUAL "trestle-run.txt")  # the marker names its run; the files it lists are the same
+    file(STRINGS ${WORK}/a/${name} first REGEX "^(file|result): ")
+    file(STRINGS ${WORK}/b/${name} second REGEX "^(file|result): ")
+  endif()
   if(name STREQUAL "summary.json")
     file(STRINGS ${WORK}/a/${name} first)
     file(STRINGS ${WORK}/b/${name} second)

@@ -12,12 +12,14 @@
 #include "io/atomic_file.hpp"
 #include "io/deck.hpp"
 #include "io/result_files.hpp"
+#include "io/run_folder.hpp"
 #include "io/schema_doc.hpp"
 #include "io/vtk/mode_shape_files.hpp"
 #include "paraview_options.hpp"
 #include "reports.hpp"
 #include "plugins/vbi/register_vbi.hpp"
 #include "run_command.hpp"
+#include "run_status.hpp"
 #include "study_command.hpp"
 #include "transient_command.hpp"
 
@@ -53,8 +55,10 @@ int run_static(const std::string& deck_path, const std::string& out_dir, const R
   app::print_model_summary(std::cout, deck, map);
   const StaticResult r = solve_static(*deck.model, map);
   app::print_static_report(std::cout, deck, map, r);
-  if (!out_dir.empty()) print_written(write_static_results(out_dir, *deck.model, map, r));
-  return 0;
+  if (out_dir.empty()) return 0;
+  RunFolder folder(out_dir, "static", deck_path);
+  print_written(write_static_results(out_dir, *deck.model, map, r));
+  return app::finish_complete_run(folder);
 }
 
 int run_modal(const std::string& deck_path, int n_modes, const std::string& out_dir,
@@ -69,10 +73,12 @@ int run_modal(const std::string& deck_path, int n_modes, const std::string& out_
                                              : EigenMethod::automatic;
   const ModalResult r = solve_modal(*deck.model, map, o);
   app::print_modal_report(std::cout, deck, r);
-  if (!out_dir.empty()) print_written(write_modal_results(out_dir, *deck.model, map, r));
+  if (out_dir.empty()) return 0;
+  RunFolder folder(out_dir, "modal", deck_path);
+  print_written(write_modal_results(out_dir, *deck.model, map, r));
   if (const app::ParaviewPlan plan = app::plan_paraview(deck, paraview, out_dir, 0); plan.write)
     print_written(write_mode_shape_files(plan.dir, *deck.model, map, r));
-  return 0;
+  return app::finish_complete_run(folder);
 }
 
 int run_schema(const std::string& out_file, const Registries& reg) {
@@ -160,6 +166,9 @@ int main(int argc, char** argv) {
     if (*transient) return app::run_transient_command(deck, out_dir, paraview, reg);
     if (*study) return app::run_study_command(study_file, out_dir, jobs, reg);
     if (*schema) return run_schema(schema_out, reg);
+  } catch (const OutputFolderBusy& e) {
+    std::cerr << "trestle: " << e.what() << "\n";
+    return 6;
   } catch (const InputError& e) {
     std::cerr << "trestle: input error: " << e.what() << "\n";
     return 2;

@@ -4,11 +4,13 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <set>
 
 #include "core/dof_map.hpp"
 #include "io/deck.hpp"
 #include "io/recorders.hpp"
+#include "io/run_folder.hpp"
 #include "io/transient_setup.hpp"
 #include "io/vtk/structure_series.hpp"
 #include "plugins/vbi/time_step_check.hpp"
@@ -48,6 +50,9 @@ int run_vbi_command(const std::string& deck_path, const std::string& out_dir, co
   std::vector<vbi::VbiObserver*> vbi_obs;
   for (auto& r : run_histories) vbi_obs.push_back(r.get());
 
+  // The folder is claimed once the deck is known to be sound: a bad deck leaves the last result.
+  std::optional<RunFolder> folder;
+  if (!out_dir.empty()) folder.emplace(out_dir, "run", deck_path);
   const ParaviewPlan plan = plan_paraview(deck, paraview, out_dir, settings.n_steps);
   std::unique_ptr<StructureSeries> structure_vtk;
   std::unique_ptr<vbi::VehicleSeries> vehicle_vtk;
@@ -66,25 +71,49 @@ int run_vbi_command(const std::string& deck_path, const std::string& out_dir, co
   std::vector<const HistoryRecorder*> histories;
   for (auto& r : bridge_recorders) histories.push_back(r.get());
   for (auto& r : run_histories) histories.push_back(&r->history());
-  // Whatever stops the run, what it has computed is written.
-  auto write_results = [&](const vbi::RunSummary& s) {
-    if (!out_dir.empty()) {
-      for (const HistoryRecorder* h : histories) std::cout << "  wrote " << h->write_csv(out_dir) << "\n";
-      std::cout << "  wrote " << vbi::write_events(out_dir, run) << "\n";
+  // Whatever stops the run, what it has computed is written: the ParaView collections first
+  // (quick, and they list the frames on disk), the summary last. A file that cannot be written
+  // does not stop the others; the first such failure is returned ("" if none).
+  if (folder) reserve_for_final_writes(*folder, final_writes_bound(histories, settings.n_steps, settings.n_steps / plan.schedule.every + 2));
+  auto write_results = [&](vbi::RunSummary s) {
+    if (folder) folder->release_reserve();
+    std::string failure;
+    auto attempt = [&failure](auto&& write) {
+      try {
+        write();
+      } catch (const OutputError& e) {
+        if (failure.empty()) failure = e.what();
+        else std::fprintf(stderr, "trestle: warning: %s\n", e.what());
+      }
+    };
+    if (structure_vtk) attempt([&] {
+        std::vector<std::string> files = structure_vtk->finish();
+        files.push_back(vehicle_vtk->finish());
+        print_paraview(files, structure_vtk->frames(), plan);
+      });
+    if (out_dir.empty()) return failure;
+    for (const HistoryRecorder* h : histories) attempt([&] { std::cout << "  wrote " << h->write_csv(out_dir) << "\n"; });
+    attempt([&] { std::cout << "  wrote " << vbi::write_events(out_dir, run) << "\n"; });
+    if (!failure.empty() && s.status == "complete") s.status = RunStatus::failed(failure).text;
+    attempt([&] {
       for (const auto& f : vbi::write_summary(out_dir, s, run, histories)) std::cout << "  wrote " << f << "\n";
-    }
-    if (structure_vtk) {
-      std::vector<std::string> files = structure_vtk->finish();
-      files.push_back(vehicle_vtk->finish());
-      print_paraview(files, structure_vtk->frames(), plan);
-    }
+    });
+    return failure;
+  };
+  auto keep_after = [&](const std::exception& e) {
+    summary.stats = run.stats();
+    summary.status = RunStatus::failed(e.what()).text;
+    if (const std::string more = write_results(summary); !more.empty())
+      std::fprintf(stderr, "trestle: warning: %s\n", more.c_str());
+    if (folder) folder->finish(summary.status, false);
   };
   try {
     summary.stats = run.run(bridge_obs, vbi_obs);
   } catch (const SolverError& e) {
-    summary.stats = run.stats();
-    summary.status = RunStatus::failed(e.what()).text;
-    write_results(summary);
+    keep_after(e);
+    throw;
+  } catch (const OutputError& e) {
+    keep_after(e);
     throw;
   }
   const RunStatus status = RunStatus::after_run(summary.stats.interrupted_by, summary.stats.steps, summary.stats.t_end);
@@ -121,9 +150,20 @@ int run_vbi_command(const std::string& deck_path, const std::string& out_dir, co
               st.wall_seconds, 1e6 * st.wall_seconds / static_cast<double>(std::max<long>(1, st.steps)),
               st.factorizations, st.bridge_solves);
   std::cout << vbi::summary_markdown(summary, run, histories);
-  write_results(summary);
-  status.report_interruption(out_dir);
-  return status.exit_code();
+  if (const std::string failure = write_results(summary); !failure.empty()) {
+    if (folder) folder->finish("failed: " + failure, false);
+    throw OutputError(failure);
+  }
+  // A signal during the crawl or the final writes: the results are whole, but the user asked
+  // to stop, and the summary says so.
+  const RunStatus final_status = RunStatus::after_results(status);
+  if (!out_dir.empty() && final_status.text != status.text) {
+    summary.status = final_status.text;
+    for (const auto& f : vbi::write_summary(out_dir, summary, run, histories)) std::cout << "  wrote " << f << "\n";
+  }
+  if (folder) folder->finish(final_status.text, final_status.results_whole);
+  final_status.report_interruption(out_dir);
+  return final_status.exit_code();
 }
 
 }  // namespace trestle::app

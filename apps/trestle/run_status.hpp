@@ -3,6 +3,8 @@
 
 #include <string>
 
+#include "io/run_folder.hpp"
+
 namespace trestle::app {
 
 struct RunStatus {
@@ -11,15 +13,28 @@ struct RunStatus {
   // "failed at step 40: <the solver's message>".
   std::string text = "complete";
   int signal = 0;  // interrupted: the signal
+  bool results_whole = true;  // every result of the run is there (complete, or interrupted only after)
 
   // After a run that was not stopped by an error: complete, or interrupted by `signal`.
   static RunStatus after_run(int signal, long step, double t);
   static RunStatus failed(const std::string& message);
+  // `results` once every result file is written: itself, or, when a signal has come since the
+  // run ended (during the static crawl or the final writes), "interrupted by SIGINT after the
+  // results were complete" with the exit status of the signal.
+  static RunStatus after_results(const RunStatus& results);
   bool complete() const { return kind == Kind::complete; }
   // 0 when complete, 128 + signal when interrupted (as a shell reports a killed process).
   int exit_code() const;
   // Prints the stderr line of an interrupted run (nothing otherwise).
   void report_interruption(const std::string& out_dir) const;
 };
+
+// Sets aside room on the folder's disk for the histories and the summary (RunFolder::reserve),
+// with a warning on stderr when there is not that much.
+void reserve_for_final_writes(RunFolder& folder, double bytes);
+
+// For static and modal, whose results are all written: completes the marker of `folder` and
+// returns 0, or 128 + signal (with the stderr line) when a signal came while they ran.
+int finish_complete_run(RunFolder& folder);
 
 }  // namespace trestle::app

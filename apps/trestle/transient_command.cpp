@@ -8,11 +8,13 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "core/dof_map.hpp"
 #include "io/atomic_file.hpp"
 #include "io/deck.hpp"
 #include "io/recorders.hpp"
+#include "io/run_folder.hpp"
 #include "io/transient_setup.hpp"
 #include "io/vtk/structure_series.hpp"
 #include "plugins/vbi/vbi_problem.hpp"
@@ -72,12 +74,29 @@ std::string write_summary(const std::string& dir, const Deck& deck, const RunSta
   return file.path();
 }
 
-// What the run has recorded, complete or not: the recorders' CSV files, peaks, the summary.
-void write_results(const std::string& dir, const Deck& deck, const RunStatus& status,
-                   const std::vector<std::unique_ptr<HistoryRecorder>>& recorders) {
-  for (const auto& r : recorders) std::cout << "  wrote " << r->write_csv(dir) << "\n";
-  std::cout << "  wrote " << write_peaks_csv(dir, recorders) << "\n";
-  std::cout << "  wrote " << write_summary(dir, deck, status, recorders) << "\n";
+// What the run has recorded, complete or not: the ParaView collections first (they are quick,
+// and list the frames already on disk), the recorders' CSV files, peaks, the summary last. A
+// file that cannot be written does not stop the others (a full disk may have room for the
+// small ones); the first such failure is returned ("" if none), and the summary says it.
+std::string write_results(const std::string& dir, const Deck& deck, const RunStatus& status,
+                          const std::vector<std::unique_ptr<HistoryRecorder>>& recorders, StructureSeries* vtk,
+                          const ParaviewPlan& plan) {
+  std::string failure;
+  auto attempt = [&failure](auto&& write) {
+    try {
+      write();
+    } catch (const OutputError& e) {
+      if (failure.empty()) failure = e.what();
+      else std::fprintf(stderr, "trestle: warning: %s\n", e.what());
+    }
+  };
+  if (vtk) attempt([&] { print_paraview(vtk->finish(), vtk->frames(), plan); });
+  if (dir.empty()) return failure;
+  for (const auto& r : recorders) attempt([&] { std::cout << "  wrote " << r->write_csv(dir) << "\n"; });
+  attempt([&] { std::cout << "  wrote " << write_peaks_csv(dir, recorders) << "\n"; });
+  const RunStatus told = failure.empty() || !status.complete() ? status : RunStatus::failed(failure);
+  attempt([&] { std::cout << "  wrote " << write_summary(dir, deck, told, recorders) << "\n"; });
+  return failure;
 }
 
 }  // namespace
@@ -102,20 +121,38 @@ int run_transient_command(const std::string& deck_path, const std::string& out_d
   std::vector<StepObserver*> observers;
   for (auto& r : recorders) observers.push_back(r.get());
   observers.push_back(&progress);
+  // The folder is claimed once the deck is known to be sound: a bad deck leaves the last result.
+  std::optional<RunFolder> folder;
+  if (!out_dir.empty()) folder.emplace(out_dir, "transient", deck_path);
   const ParaviewPlan plan = plan_paraview(deck, paraview, out_dir, s.n_steps);
   std::unique_ptr<StructureSeries> vtk;
   if (plan.write) {
     vtk = std::make_unique<StructureSeries>(*deck.model, map, plan.dir, plan.schedule);
     observers.push_back(vtk.get());
   }
+  if (folder) {
+    std::vector<const HistoryRecorder*> histories;
+    for (const auto& r : recorders) histories.push_back(r.get());
+    reserve_for_final_writes(*folder, final_writes_bound(histories, s.n_steps, s.n_steps / plan.schedule.every + 2));
+  }
 
   TransientStats stats;
+  // The steps before a failure are kept: they show how the response went wrong (and a full
+  // disk keeps the histories it has room for).
+  auto keep_after = [&](const std::exception& e) {
+    const RunStatus failed = RunStatus::failed(e.what());
+    if (folder) folder->release_reserve();
+    if (const std::string more = write_results(out_dir, deck, failed, recorders, vtk.get(), plan); !more.empty())
+      std::fprintf(stderr, "trestle: warning: %s\n", more.c_str());
+    if (folder) folder->finish(failed.text, false);
+  };
   try {
     stats = run_transient(*deck.model, map, s, observers);
   } catch (const SolverError& e) {
-    // The steps before the failure are kept: they show how the response went wrong.
-    if (!out_dir.empty()) write_results(out_dir, deck, RunStatus::failed(e.what()), recorders);
-    if (vtk) print_paraview(vtk->finish(), vtk->frames(), plan);
+    keep_after(e);
+    throw;
+  } catch (const OutputError& e) {
+    keep_after(e);
     throw;
   }
   const RunStatus status = RunStatus::after_run(stats.interrupted_by, stats.steps, stats.t_end);
@@ -140,10 +177,18 @@ int run_transient_command(const std::string& deck_path, const std::string& out_d
                     r->channels()[k].unit.c_str(), p.max, p.t_max, p.min, p.t_min);
       }
   }
-  if (!out_dir.empty()) write_results(out_dir, deck, status, recorders);
-  if (vtk) print_paraview(vtk->finish(), vtk->frames(), plan);
-  status.report_interruption(out_dir);
-  return status.exit_code();
+  if (folder) folder->release_reserve();
+  if (const std::string failure = write_results(out_dir, deck, status, recorders, vtk.get(), plan); !failure.empty()) {
+    if (folder) folder->finish("failed: " + failure, false);
+    throw OutputError(failure);
+  }
+  // A signal during the final writes: the results are whole, but the user asked to stop.
+  const RunStatus final_status = RunStatus::after_results(status);
+  if (!out_dir.empty() && final_status.text != status.text)
+    std::cout << "  wrote " << write_summary(out_dir, deck, final_status, recorders) << "\n";
+  if (folder) folder->finish(final_status.text, final_status.results_whole);
+  final_status.report_interruption(out_dir);
+  return final_status.exit_code();
 }
 
 }  // namespace trestle::app

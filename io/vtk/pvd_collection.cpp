@@ -14,6 +14,7 @@
 #include <pugixml.hpp>
 #include <stdexcept>
 
+#include "core/errors.hpp"
 #include "io/atomic_file.hpp"
 
 namespace trestle {
@@ -29,9 +30,9 @@ void write_with(vtkDataObject* data, const std::string& path) {
   // Into memory first: writing the file directly costs a seek and a write per array, which
   // took most of the time; one write of the whole file does not.
   w->WriteToOutputStringOn();
-  if (w->Write() != 1) throw std::runtime_error("cannot write the VTK file '" + path + "'");
+  if (w->Write() != 1) throw OutputError("cannot write the VTK file '" + path + "'");
   const std::string bytes = w->GetOutputString();
-  AtomicFile out(path, std::ios::binary);
+  AtomicFile out(path);
   out.stream().write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   out.commit();
 }
@@ -59,6 +60,11 @@ void PvdSeries::write(vtkDataObject* data, double t) {
   const std::string relative = name_ + "/" + name_ + file + extension_;
   write_vtk_xml(data, dir_ + "/" + relative);
   entries_.emplace_back(t, relative);
+  // The collection follows the frames, so that a run that is killed leaves none unlisted:
+  // after every frame of the first 256 (the default schedule writes at most 250), then
+  // whenever a 64th of the frames is unlisted, which keeps the rewriting linear in the frames.
+  const std::size_t n = entries_.size();
+  if (n <= 256 || n - listed_ >= n / 64) write_collection();
 }
 
 std::string PvdSeries::write_collection() const {
@@ -75,8 +81,8 @@ std::string PvdSeries::write_collection() const {
     d.append_attribute("file") = file.c_str();
   }
   const std::string path = dir_ + "/" + name_ + ".pvd";
-  const std::string temporary = temporary_name_for(path);
-  publish_file(temporary, path, doc.save_file(temporary.c_str(), "  "));
+  save_xml_file(doc, path);
+  listed_ = entries_.size();
   return path;
 }
 

@@ -22,13 +22,15 @@ class PvdSeries {
   PvdSeries(std::string dir, std::string name, std::string extension);
   // Writes one file of the series for simulated time t.
   void write(vtkDataObject* data, double t);
-  // Writes the .pvd (again, if called more than once) and returns its path.
+  // Writes the .pvd (again, if called more than once) and returns its path. write() calls it
+  // too as the frames come (see there), so that the .pvd is never far behind the frames.
   std::string write_collection() const;
   std::size_t size() const { return entries_.size(); }
 
  private:
   std::string dir_, name_, extension_;
   std::vector<std::pair<double, std::string>> entries_;  // time, file relative to dir_
+  mutable std::size_t listed_ = 0;                       // entries in the .pvd on disk
 };
 
 // Which steps a series writes: every k-th step inside a time window.

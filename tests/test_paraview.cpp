@@ -6,22 +6,29 @@
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <pugixml.hpp>
 #include <sstream>
 
 #include "core/dof_map.hpp"
+#include "core/interrupt.hpp"
 #include "io/recorders.hpp"
 #include "io/transient_setup.hpp"
 #include "io/vtk/mode_shape_files.hpp"
+#include "io/vtk/pvd_collection.hpp"
 #include "io/vtk/structure_series.hpp"
 #include "plugins/vbi/vehicle_series.hpp"
 #include "test_support_vbi.hpp"
@@ -302,4 +309,48 @@ TEST_CASE("mode shapes for ParaView: every shape, the frequencies, and an animat
   CHECK(scale > 0);
   CHECK_THAT(quarter->GetPointData()->GetArray("displacement")->GetComponent(static_cast<vtkIdType>(mid), 2),
              WithinRel(scale * r.shapes(mid_uz, 0), 1e-12));
+}
+
+TEST_CASE("a .pvd follows its frames, and a second signal removes the frames it does not list yet") {
+  const std::string dir = fresh_dir("unlisted");
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  grid->SetPoints(vtkSmartPointer<vtkPoints>::New());
+  grid->GetPoints()->InsertNextPoint(0, 0, 0);
+  {
+    PvdSeries series(dir, "s", "vtu");
+    for (int k = 0; k < 256; ++k) {
+      series.write(grid, 0.1 * k);
+      REQUIRE(collection(dir + "/s.pvd").size() == static_cast<std::size_t>(k + 1));  // each of the first 256
+    }
+    for (int k = 256; k < 299; ++k) series.write(grid, 0.1 * k);
+    // Beyond 256, rewritten whenever a 64th is unlisted: at 260 (4 unlisted), 264, ... 296.
+    CHECK(collection(dir + "/s.pvd").size() == 296);
+  }
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+
+  // In a child process, as a run would: frames beyond the last .pvd, then Ctrl-C twice.
+  const pid_t child = ::fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    install_interrupt_handlers();
+    PvdSeries series(dir, "s", "vtu");
+    for (int k = 0; k < 299; ++k) series.write(grid, 0.1 * k);
+    std::raise(SIGINT);
+    std::raise(SIGINT);
+    ::_exit(4);  // not reached
+  }
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  REQUIRE(WIFSIGNALED(status));
+  const auto listed = collection(dir + "/s.pvd");
+  CHECK(listed.size() == 296);  // frames 296, 297 and 298 were not listed yet when the signals came
+  std::size_t on_disk = 0;
+  for (const auto& e : fs::directory_iterator(dir + "/s")) {
+    ++on_disk;
+    CHECK(e.path().extension() == ".vtu");
+  }
+  CHECK(on_disk == listed.size());  // exactly the listed ones are left
+  for (const auto& [t, file] : listed) CHECK(fs::exists(file));
+  fs::remove_all(dir);
 }

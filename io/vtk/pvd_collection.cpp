@@ -14,7 +14,14 @@
 #include <pugixml.hpp>
 #include <stdexcept>
 
+#include <unistd.h>
+
+#include <array>
+#include <atomic>
+#include <cstring>
+
 #include "core/errors.hpp"
+#include "core/interrupt.hpp"
 #include "io/atomic_file.hpp"
 
 namespace trestle {
@@ -36,6 +43,53 @@ void write_with(vtkDataObject* data, const std::string& path) {
   out.stream().write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   out.commit();
 }
+// Each series' frames written since its .pvd was, for the clean-up of a second signal, which
+// removes them so that no frame is left that its collection does not list. Async-signal-safe:
+// fixed buffers, atomics, unlink.
+struct UnlistedFrames {
+  std::atomic<bool> taken{false}, ready{false};
+  std::atomic<long> listed{0}, written{0};
+  char prefix[4096];  // DIR/NAME/NAME_
+  char extension[8];
+};
+std::array<UnlistedFrames, 16> unlisted;
+
+void remove_unlisted_frames(int) {
+  for (UnlistedFrames& u : unlisted) {
+    if (!u.ready.load()) continue;
+    char path[sizeof u.prefix + 32];
+    const std::size_t n = std::strlen(u.prefix);
+    std::memcpy(path, u.prefix, n);
+    for (long k = u.listed.load(); k < u.written.load(); ++k) {
+      char digits[24];
+      int d = 0;
+      for (long v = k; v > 0 || d < 6; v /= 10) digits[d++] = static_cast<char>('0' + v % 10);  // as %06zu
+      std::size_t at = n;
+      while (d > 0) path[at++] = digits[--d];
+      path[at++] = '.';
+      for (const char* e = u.extension; *e != '\0'; ++e) path[at++] = *e;
+      path[at] = '\0';
+      ::unlink(path);
+    }
+  }
+}
+
+int take_slot(const std::string& prefix, const std::string& extension) {
+  if (prefix.size() >= sizeof unlisted[0].prefix || extension.size() >= sizeof unlisted[0].extension) return -1;
+  for (std::size_t i = 0; i < unlisted.size(); ++i) {
+    bool expected = false;
+    if (!unlisted[i].taken.compare_exchange_strong(expected, true)) continue;
+    std::memcpy(unlisted[i].prefix, prefix.c_str(), prefix.size() + 1);
+    std::memcpy(unlisted[i].extension, extension.c_str(), extension.size() + 1);
+    unlisted[i].listed.store(0);
+    unlisted[i].written.store(0);
+    unlisted[i].ready.store(true);
+    add_forced_stop_cleanup(remove_unlisted_frames);
+    return static_cast<int>(i);
+  }
+  return -1;  // more series at once than the table holds: their frames stay, listed in the marker
+}
+
 }  // namespace
 
 void write_vtk_xml(vtkDataObject* data, const std::string& path) {
@@ -52,6 +106,19 @@ PvdSeries::PvdSeries(std::string dir, std::string name, std::string extension)
   // variable it reads when first used, unless the user has set it.)
   setenv("VTK_SMP_BACKEND_IN_USE", "Sequential", 0);
   std::filesystem::create_directories(std::filesystem::path(dir_) / name_);
+  slot_ = take_slot(dir_ + "/" + name_ + "/" + name_ + "_", extension_);
+}
+
+PvdSeries::~PvdSeries() {
+  if (slot_ < 0) return;
+  unlisted[static_cast<std::size_t>(slot_)].ready.store(false);
+  unlisted[static_cast<std::size_t>(slot_)].taken.store(false);
+}
+
+PvdSeries::PvdSeries(PvdSeries&& other) noexcept
+    : dir_(std::move(other.dir_)), name_(std::move(other.name_)), extension_(std::move(other.extension_)),
+      entries_(std::move(other.entries_)), listed_(other.listed_), slot_(other.slot_) {
+  other.slot_ = -1;
 }
 
 void PvdSeries::write(vtkDataObject* data, double t) {
@@ -60,6 +127,7 @@ void PvdSeries::write(vtkDataObject* data, double t) {
   const std::string relative = name_ + "/" + name_ + file + extension_;
   write_vtk_xml(data, dir_ + "/" + relative);
   entries_.emplace_back(t, relative);
+  if (slot_ >= 0) unlisted[static_cast<std::size_t>(slot_)].written.store(static_cast<long>(entries_.size()));
   // The collection follows the frames, so that a run that is killed leaves none unlisted:
   // after every frame of the first 256 (the default schedule writes at most 250), then
   // whenever a 64th of the frames is unlisted, which keeps the rewriting linear in the frames.
@@ -83,6 +151,7 @@ std::string PvdSeries::write_collection() const {
   const std::string path = dir_ + "/" + name_ + ".pvd";
   save_xml_file(doc, path);
   listed_ = entries_.size();
+  if (slot_ >= 0) unlisted[static_cast<std::size_t>(slot_)].listed.store(static_cast<long>(listed_));
   return path;
 }
 

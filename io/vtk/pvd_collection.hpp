@@ -20,6 +20,10 @@ class PvdSeries {
  public:
   // Files go to DIR/NAME/NAME_000000.EXT (EXT: vtu or vtp), the collection to DIR/NAME.pvd.
   PvdSeries(std::string dir, std::string name, std::string extension);
+  ~PvdSeries();
+  PvdSeries(PvdSeries&& other) noexcept;
+  PvdSeries& operator=(PvdSeries&&) = delete;
+  PvdSeries(const PvdSeries&) = delete;
   // Writes one file of the series for simulated time t.
   void write(vtkDataObject* data, double t);
   // Writes the .pvd (again, if called more than once) and returns its path. write() calls it
@@ -31,6 +35,7 @@ class PvdSeries {
   std::string dir_, name_, extension_;
   std::vector<std::pair<double, std::string>> entries_;  // time, file relative to dir_
   mutable std::size_t listed_ = 0;                       // entries in the .pvd on disk
+  int slot_ = -1;  // in the table a second signal's clean-up reads (frames not in the .pvd yet)
 };
 
 // Which steps a series writes: every k-th step inside a time window.

@@ -12,6 +12,7 @@
 #include <ctime>
 #include <exception>
 #include <filesystem>
+#include <set>
 #include <fstream>
 
 #include "core/errors.hpp"
@@ -93,12 +94,19 @@ void clear_previous_run(const fs::path& dir) {
   std::error_code ec;
   if (!fs::exists(fs::symlink_status(marker, ec))) return;
   const RunMarker previous = read_run_marker(marker.string());
-  std::vector<fs::path> folders;
+  // Through the real folder only: a listed path whose folders were since replaced by links
+  // leading elsewhere is left alone.
+  const fs::path real_dir = fs::weakly_canonical(dir, ec);
+  auto within = [&](const fs::path& p) {
+    const fs::path real = fs::weakly_canonical(p.parent_path(), ec);
+    const auto rel = real.lexically_relative(real_dir);
+    return !ec && !rel.empty() && *rel.begin() != "..";
+  };
+  std::set<fs::path> folders;
   for (const std::string& f : previous.files) {
     const fs::path p = dir / f;
-    if (fs::is_regular_file(fs::symlink_status(p, ec))) fs::remove(p, ec);
-    for (fs::path parent = fs::path(f).parent_path(); !parent.empty(); parent = parent.parent_path())
-      folders.push_back(parent);
+    if (within(p) && fs::is_regular_file(fs::symlink_status(p, ec))) fs::remove(p, ec);
+    for (fs::path parent = fs::path(f).parent_path(); !parent.empty(); parent = parent.parent_path()) folders.insert(parent);
   }
   if (previous.pid > 0) {
     const std::string suffix = ".partial-" + std::to_string(previous.pid);
@@ -110,10 +118,11 @@ void clear_previous_run(const fs::path& dir) {
     }
   }
   // Deepest first, so that paraview/structure goes before paraview.
-  std::sort(folders.begin(), folders.end(),
-            [](const fs::path& a, const fs::path& b) { return std::distance(a.begin(), a.end()) > std::distance(b.begin(), b.end()); });
-  folders.erase(std::unique(folders.begin(), folders.end()), folders.end());
-  for (const fs::path& f : folders)
+  std::vector<fs::path> deepest_first(folders.begin(), folders.end());
+  std::stable_sort(deepest_first.begin(), deepest_first.end(), [](const fs::path& a, const fs::path& b) {
+    return std::distance(a.begin(), a.end()) > std::distance(b.begin(), b.end());
+  });
+  for (const fs::path& f : deepest_first)
     if (fs::is_directory(fs::symlink_status(dir / f, ec)) && fs::is_empty(dir / f, ec)) fs::remove(dir / f, ec);
   if (!fs::remove(marker, ec) && ec) throw std::runtime_error("cannot remove '" + marker.string() + "': " + ec.message());
 }

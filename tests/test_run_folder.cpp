@@ -199,6 +199,16 @@ TEST_CASE("a marker that names a file outside its folder is refused at its line,
   CHECK(fs::exists(dir.path / "precious.txt"));
   CHECK(fs::exists(dir.path / "out" / "a.csv"));
 
+  // A listed path whose folder became a link to elsewhere is not followed.
+  fs::remove(marker);
+  fs::create_directories(dir.path / "elsewhere");
+  std::ofstream(dir.path / "elsewhere" / "victim.txt") << "keep\n";
+  fs::create_directory_symlink(dir.path / "elsewhere", dir.path / "out" / "sub");
+  std::ofstream(marker) << "trestle-run 1\nrun: x\nfile: sub/victim.txt\nfile: a.csv\nresult: complete\n";
+  { RunFolder((dir.path / "out").string(), "run", "d.xml"); }
+  CHECK(fs::exists(dir.path / "elsewhere" / "victim.txt"));
+  CHECK_FALSE(fs::exists(dir.path / "out" / "a.csv"));
+
   std::ofstream(marker) << "results of something else\n";
   CHECK_THROWS_WITH(read_run_marker(marker), Contains(marker + ":1:1: not a Trestle run marker"));
   CHECK(classify_output_folder((dir.path / "out").string()) == FolderState::partial);

@@ -1,5 +1,6 @@
 #include "core/interrupt.hpp"
 
+#include <array>
 #include <atomic>
 #include <csignal>
 
@@ -13,14 +14,23 @@ std::atomic<int> requested{0};
 std::atomic<int> open_sections{0};
 static_assert(std::atomic<int>::is_always_lock_free);
 
+std::array<std::atomic<ForcedStopCleanup>, 8> cleanups{};
+static_assert(std::atomic<ForcedStopCleanup>::is_always_lock_free);
+
+// Remove what would be left half-done, then end as the signal's default action does (the
+// shell sees 128 + signal).
+void stop_at_once(int signal) {
+  for (auto& c : cleanups)
+    if (ForcedStopCleanup f = c.load()) f(signal);
+  std::signal(signal, SIG_DFL);
+  std::raise(signal);  // delivered as soon as this handler returns
+}
+
 extern "C" void on_signal(int signal) {
-  std::signal(signal, SIG_DFL);  // a second signal ends a run that does not stop
-  if (open_sections.load(std::memory_order_relaxed) > 0) {
-    requested.store(signal, std::memory_order_relaxed);
-    return;
-  }
-  // Nothing polls: end the process now, as if no handler had been installed.
-  std::raise(signal);
+  // Nothing polls (reading, building, a static or modal solve), or the user insists: end now.
+  if (open_sections.load(std::memory_order_relaxed) == 0 || requested.load(std::memory_order_relaxed) != 0)
+    return stop_at_once(signal);
+  requested.store(signal, std::memory_order_relaxed);
 }
 
 }  // namespace
@@ -28,6 +38,22 @@ extern "C" void on_signal(int signal) {
 void install_interrupt_handlers() {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
+}
+
+void add_forced_stop_cleanup(ForcedStopCleanup cleanup) {
+  for (auto& c : cleanups)
+    if (c.load() == cleanup) return;
+  for (auto& c : cleanups) {
+    ForcedStopCleanup empty = nullptr;
+    if (c.compare_exchange_strong(empty, cleanup)) return;
+  }
+}
+
+void remove_forced_stop_cleanup(ForcedStopCleanup cleanup) {
+  for (auto& c : cleanups) {
+    ForcedStopCleanup expected = cleanup;
+    c.compare_exchange_strong(expected, nullptr);
+  }
 }
 
 int interrupt_signal() { return requested.load(std::memory_order_relaxed); }

@@ -23,6 +23,7 @@ else
   # for IOXML, zlib), and paraview-dev does not depend on them (libvtk9-dev does).
   packages+=(paraview paraview-dev python3-paraview xvfb libexpat1-dev liblzma-dev zlib1g-dev)
 fi
+packages+=(mount util-linux)  # tests/check_full_disk.sh mounts a tmpfs in a mount namespace of its own
 missing=()
 for p in "${packages[@]}"; do
   installed "$p" || missing+=("$p")

@@ -13,6 +13,7 @@
 #include "io/atomic_file.hpp"
 #include "io/deck.hpp"
 #include "io/result_files.hpp"
+#include "io/run_folder.hpp"
 #include "io/schema_doc.hpp"
 #include "io/vtk/mode_shape_files.hpp"
 #include "paraview_options.hpp"
@@ -21,6 +22,7 @@
 #include "plugins/vbi/register_vbi.hpp"
 #include "influence_command.hpp"
 #include "run_command.hpp"
+#include "run_status.hpp"
 #include "static_command.hpp"
 #include "study_command.hpp"
 #include "transient_command.hpp"
@@ -64,10 +66,12 @@ int run_modal(const std::string& deck_path, int n_modes, const std::string& out_
                                              : EigenMethod::automatic;
   const ModalResult r = solve_modal(*deck.model, map, o);
   app::print_modal_report(std::cout, deck, r);
-  if (!out_dir.empty()) print_written(write_modal_results(out_dir, *deck.model, map, r));
+  if (out_dir.empty()) return 0;
+  RunFolder folder(out_dir, "modal", deck_path);
+  print_written(write_modal_results(out_dir, *deck.model, map, r));
   if (const app::ParaviewPlan plan = app::plan_paraview(deck, paraview, out_dir, 0); plan.write)
     print_written(write_mode_shape_files(plan.dir, *deck.model, map, r));
-  return 0;
+  return app::finish_complete_run(folder);
 }
 
 int run_schema(const std::string& out_file, const Registries& reg) {
@@ -204,6 +208,9 @@ int main(int argc, char** argv) {
     if (*influence) return app::run_influence_command(deck, out_dir, !paraview.off, reg);
     if (*study) return app::run_study_command(study_file, out_dir, jobs, reg);
     if (*schema) return run_schema(schema_out, reg);
+  } catch (const OutputFolderBusy& e) {
+    std::cerr << "trestle: " << e.what() << "\n";
+    return 6;
   } catch (const InputError& e) {
     std::cerr << "trestle: input error: " << e.what() << "\n";
     return 2;

@@ -33,6 +33,22 @@ std::string input_file_path(const InputLimits& limits, const std::string& base_f
   return file.string();
 }
 
+void IncludeBudget::charge(double bytes, const SourceLocation& where) {
+  char text[200];
+  if (includes_ + 1 > limits_.max_includes) {
+    std::snprintf(text, sizeof text, "more than %.0f includes expanded in one deck (each <include> counts every time "
+                  "it is expanded); merge fragments, or include them once", limits_.max_includes);
+    throw InputError(where, text);
+  }
+  if (bytes_ + bytes > limits_.max_included_bytes) {
+    std::snprintf(text, sizeof text, "the includes would add %s of text to the deck, more than the limit of %s",
+                  describe_bytes(bytes_ + bytes).c_str(), describe_bytes(limits_.max_included_bytes).c_str());
+    throw InputError(where, text);
+  }
+  includes_ += 1;
+  bytes_ += bytes;
+}
+
 std::string describe_bytes(double bytes) {
   const char* units[] = {"B", "kB", "MB", "GB", "TB", "PB", "EB"};
   int u = 0;

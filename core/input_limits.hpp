@@ -17,17 +17,35 @@ struct InputLimits {
   double max_steps = 1e9;  // a time step a microsecond over a quarter of an hour
   // Memory the recorded histories may take, bytes; 0: this machine's physical memory.
   double max_history_bytes = 0;
-  // When not empty, every file a deck reads (includes, road profiles) must lie under this
-  // directory, and no plugin may be loaded.
+  // Includes a deck may expand in all (an <include> counts each time it is expanded), and the
+  // bytes of text they may add: without them eight small files can expand exponentially.
+  double max_includes = 1000;
+  double max_included_bytes = 256e6;
+  // When not empty, every file a deck reads (includes, vehicle files, road profiles, a study's
+  // deck) must lie under this directory, and the deck may load no plugin.
   std::string file_root;
+};
+
+// Counts the includes one deck (or study) expands against the limits.
+class IncludeBudget {
+ public:
+  explicit IncludeBudget(const InputLimits& limits) : limits_(limits) {}
+  // Charges one more include of `bytes` bytes of text, before it is read; throws InputError at
+  // `where` (the include that crosses a bound).
+  void charge(double bytes, const SourceLocation& where);
+
+ private:
+  const InputLimits& limits_;
+  double includes_ = 0, bytes_ = 0;
 };
 
 // The limits kept with `model`, or the defaults.
 const InputLimits& input_limits(const Model& model);
 
 // The file `relative` names, relative to the directory of `base_file`, checked against the
-// limits: inside file_root when one is set, and a regular file (not a device or a pipe that
-// would block the reader). Throws InputError at `where` otherwise.
+// limits before it is opened: inside file_root when one is set (after resolving "..", and
+// symbolic links), and a regular file (not a device or a pipe that would block the reader).
+// Throws InputError at `where` otherwise.
 std::string input_file_path(const InputLimits& limits, const std::string& base_file, const std::string& relative,
                             const SourceLocation& where);
 

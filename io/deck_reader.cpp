@@ -198,7 +198,7 @@ using ChildResolver = std::function<const Schema*(std::string_view tag)>;
 
 class XmlReader {
  public:
-  XmlReader(const Registries& r, const InputLimits& limits) : registries_(&r), limits_(limits) {}
+  XmlReader(const Registries& r, const InputLimits& limits) : registries_(&r), limits_(limits), budget_(limits) {}
 
   // Parses a document and returns its root element, checking that it is `<expected_root>`
   // with a supported version.
@@ -341,6 +341,8 @@ class XmlReader {
       throw InputError(inc.params.where("file"), "include cycle: " + chain + fs::path(key).filename().string());
     }
     if (active_.size() >= 32) throw InputError(inc.where, "includes nested more than 32 deep");
+    const auto size = fs::file_size(file, ec);  // a file that cannot be read is reported by load()
+    budget_.charge(ec ? 0.0 : static_cast<double>(size), inc.where);
     std::unique_ptr<SourceText> text;
     try {
       text = std::make_unique<SourceText>(SourceText::load(file.string()));
@@ -381,6 +383,7 @@ class XmlReader {
   std::vector<std::unique_ptr<SourceText>> sources_;
   std::map<const void*, const SourceText*> source_of_;
   std::vector<std::string> active_;  // canonical paths of the files being included, outermost first
+  IncludeBudget budget_;
 };
 
 void build_model(const std::vector<ItemInput>& items, const Registries& r, Model& model) {

@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "core/input_limits.hpp"
 #include "io/atomic_file.hpp"
 #include "io/source_text.hpp"
 
@@ -84,33 +85,48 @@ StudySet read_set(pugi::xml_node n, const SourceText& src) {
 }
 
 // Makes `file` attributes absolute and replaces every <include> by the fragment it names
-// (itself expanded), so that the deck stands on its own wherever it is written.
-void expand(pugi::xml_node node, const fs::path& dir, int depth);
+// (itself expanded), so that the deck stands on its own wherever it is written. The includes
+// are bounded and confined like the deck reader's (core/input_limits.hpp).
+class Expander {
+ public:
+  explicit Expander(const InputLimits& limits) : limits_(limits), budget_(limits) {}
 
-pugi::xml_document load_expanded(const fs::path& file, int depth) {
-  const SourceText src = SourceText::load(file.string());
-  pugi::xml_document doc;
-  const pugi::xml_parse_result r = doc.load_buffer(src.text().data(), src.text().size());
-  if (!r) throw InputError(src.location(r.offset), std::string("malformed XML: ") + r.description());
-  expand(doc.document_element(), file.parent_path(), depth);
-  return doc;
-}
-
-void expand(pugi::xml_node node, const fs::path& dir, int depth) {
-  for (pugi::xml_node c = node.first_child(); c;) {
-    const pugi::xml_node next = c.next_sibling();
-    if (c.type() == pugi::node_element && std::string_view(c.name()) == "include") {
-      if (depth >= max_include_depth) throw InputError({dir.string(), 0, 0}, "includes nested more than 16 deep");
-      const pugi::xml_document fragment = load_expanded(dir / c.attribute("file").value(), depth + 1);
-      for (pugi::xml_node f : fragment.document_element().children()) node.insert_copy_before(f, c);
-      node.remove_child(c);
-    } else if (c.type() == pugi::node_element) {
-      if (pugi::xml_attribute f = c.attribute("file")) f.set_value((dir / f.value()).lexically_normal().string().c_str());
-      expand(c, dir, depth);
-    }
-    c = next;
+  pugi::xml_document load(const std::string& file, int depth) {
+    const SourceText src = SourceText::load(file);
+    pugi::xml_document doc;
+    const pugi::xml_parse_result r = doc.load_buffer(src.text().data(), src.text().size());
+    if (!r) throw InputError(src.location(r.offset), std::string("malformed XML: ") + r.description());
+    expand(doc.document_element(), src, depth);
+    return doc;
   }
-}
+
+ private:
+  void expand(pugi::xml_node node, const SourceText& src, int depth) {
+    const fs::path dir = fs::path(src.path()).parent_path();
+    for (pugi::xml_node c = node.first_child(); c;) {
+      const pugi::xml_node next = c.next_sibling();
+      if (c.type() == pugi::node_element && std::string_view(c.name()) == "include") {
+        const SourceLocation where = src.location(c.offset_debug());
+        if (depth >= max_include_depth) throw InputError(where, "includes nested more than 16 deep");
+        const std::string file =
+            input_file_path(limits_, src.path(), required(c, src, "file"), src.attribute_location(c.offset_debug(), "file"));
+        std::error_code ec;
+        const auto size = fs::file_size(file, ec);
+        budget_.charge(ec ? 0.0 : static_cast<double>(size), where);
+        const pugi::xml_document fragment = load(file, depth + 1);
+        for (pugi::xml_node f : fragment.document_element().children()) node.insert_copy_before(f, c);
+        node.remove_child(c);
+      } else if (c.type() == pugi::node_element) {
+        if (pugi::xml_attribute f = c.attribute("file")) f.set_value((dir / f.value()).lexically_normal().string().c_str());
+        expand(c, src, depth);
+      }
+      c = next;
+    }
+  }
+
+  const InputLimits& limits_;
+  IncludeBudget budget_;
+};
 
 pugi::xpath_node_set select(const pugi::xml_document& doc, const StudySet& s) {
   try {
@@ -131,7 +147,7 @@ void apply(pugi::xml_document& doc, const StudySet& s) {
 
 }  // namespace
 
-StudySpec read_study(const std::string& path) {
+StudySpec read_study(const std::string& path, const InputLimits& limits) {
   const SourceText src = SourceText::load(path);
   pugi::xml_document doc;
   const pugi::xml_parse_result parsed = doc.load_buffer(src.text().data(), src.text().size());
@@ -148,7 +164,10 @@ StudySpec read_study(const std::string& path) {
   if (s.name.find_first_of("/\\") != std::string::npos)
     throw InputError(src.attribute_location(root.offset_debug(), "name"), "a study name becomes a file name: no slashes");
   s.title = root.attribute("title").value();
-  s.deck = (fs::absolute(path).parent_path() / required(root, src, "deck")).lexically_normal().string();
+  s.deck = fs::path(input_file_path(limits, fs::absolute(path).string(), required(root, src, "deck"),
+                                    src.attribute_location(root.offset_debug(), "deck")))
+               .lexically_normal()
+               .string();
 
   std::set<std::string> names;
   for (pugi::xml_node n : root.children()) {
@@ -203,7 +222,7 @@ StudySpec read_study(const std::string& path) {
   if (n_cases > 100000) throw InputError(src.location(root.offset_debug()), "the study has " + std::to_string(n_cases) + " cases; the limit is 100000");
 
   // Every set must reach something in the deck.
-  const pugi::xml_document base = load_expanded(s.deck, 0);
+  const pugi::xml_document base = Expander(limits).load(s.deck, 0);
   for (const auto& p : s.parameters)
     for (const auto& group : p.sets)
       for (const auto& set : group)
@@ -211,9 +230,9 @@ StudySpec read_study(const std::string& path) {
   return s;
 }
 
-std::vector<StudyCase> write_case_decks(const StudySpec& study, const std::string& dir) {
+std::vector<StudyCase> write_case_decks(const StudySpec& study, const std::string& dir, const InputLimits& limits) {
   fs::create_directories(dir);
-  const pugi::xml_document base = load_expanded(study.deck, 0);
+  const pugi::xml_document base = Expander(limits).load(study.deck, 0);
   std::size_t n = 1;
   for (const auto& p : study.parameters) n *= p.values.size();
   std::vector<StudyCase> cases;

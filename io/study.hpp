@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "core/errors.hpp"
+#include "core/input_limits.hpp"
 
 namespace trestle {
 
@@ -50,8 +50,9 @@ struct StudySpec {
 };
 
 // Reads and checks a study file; throws InputError (file:line:column) on any problem, and
-// when an element expression selects nothing in the deck.
-StudySpec read_study(const std::string& path);
+// when an element expression selects nothing in the deck. The deck and the files it includes
+// are bounded and confined by `limits` (a file_root confines the deck too).
+StudySpec read_study(const std::string& path, const InputLimits& limits = {});
 
 struct StudyCase {
   std::size_t index = 0;                 // 1-based
@@ -61,6 +62,6 @@ struct StudyCase {
 
 // Writes every case's deck into `dir` (case_001.xml, ...) and returns the cases, the first
 // parameter varying slowest.
-std::vector<StudyCase> write_case_decks(const StudySpec& study, const std::string& dir);
+std::vector<StudyCase> write_case_decks(const StudySpec& study, const std::string& dir, const InputLimits& limits = {});
 
 }  // namespace trestle

@@ -26,6 +26,8 @@ trestle_test(test_vbi)
 target_link_libraries(test_vbi PRIVATE trestle::vbi)
 trestle_test(test_roughness)
 trestle_test(test_robustness)
+trestle_test(test_input_bounds)
+target_link_libraries(test_input_bounds PRIVATE trestle::vbi)
 target_link_libraries(test_roughness PRIVATE trestle::vbi)
 
 # The committed deck reference must equal what the program generates.
@@ -37,6 +39,11 @@ add_test(NAME "deck reference is current"
 add_test(NAME "cli reports bad input in one line"
          COMMAND ${CMAKE_COMMAND} -DTRESTLE=$<TARGET_FILE:trestle> -DSOURCE=${PROJECT_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
+
+# trestle --root: confinement of includes, vehicle files, profiles and a study's deck.
+add_test(NAME "with --root, files outside it are refused"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_root.sh $<TARGET_FILE:trestle> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/root)
 
 # The plugin loader, against tiny plugins: one well-formed, one clashing with it, one built for
 # another ABI version, one without entry points.

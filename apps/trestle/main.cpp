@@ -39,16 +39,16 @@ void print_written(const std::vector<std::string>& files) {
   for (const auto& f : files) std::cout << "  wrote " << f << "\n";
 }
 
-int run_check(const std::string& deck_path, const Registries& reg) {
-  const Deck deck = read_deck(deck_path, reg);
+int run_check(const std::string& deck_path, const Registries& reg, const InputLimits& limits) {
+  const Deck deck = read_deck(deck_path, reg, limits);
   const DofMap map(*deck.model);
   std::cout << deck_path << ": ok\n";
   app::print_model_summary(std::cout, deck, map);
   return 0;
 }
 
-int run_static(const std::string& deck_path, const std::string& out_dir, const Registries& reg) {
-  const Deck deck = read_deck(deck_path, reg);
+int run_static(const std::string& deck_path, const std::string& out_dir, const Registries& reg, const InputLimits& limits) {
+  const Deck deck = read_deck(deck_path, reg, limits);
   const DofMap map(*deck.model);
   app::print_model_summary(std::cout, deck, map);
   const StaticResult r = solve_static(*deck.model, map);
@@ -58,8 +58,8 @@ int run_static(const std::string& deck_path, const std::string& out_dir, const R
 }
 
 int run_modal(const std::string& deck_path, int n_modes, const std::string& out_dir,
-              const app::ParaviewOverrides& paraview, const Registries& reg) {
-  const Deck deck = read_deck(deck_path, reg);
+              const app::ParaviewOverrides& paraview, const Registries& reg, const InputLimits& limits) {
+  const Deck deck = read_deck(deck_path, reg, limits);
   const DofMap map(*deck.model);
   app::print_model_summary(std::cout, deck, map);
   ModalOptions o;
@@ -146,6 +146,13 @@ int main(int argc, char** argv) {
   auto* schema = cli.add_subcommand("schema", "Print the deck reference generated from the parameter schemas (Markdown)");
   schema->add_option("--out", schema_out, "Write to this file instead of standard output");
   for (CLI::App* sub : {check, stat, modal, transient, run, study, schema}) add_plugin_option(sub);
+  // Confinement for decks and studies from someone else (docs/robustness.md).
+  InputLimits limits;
+  for (CLI::App* sub : {check, stat, modal, transient, run, study})
+    sub->add_option("--root", limits.file_root,
+                    "Read no file outside DIR (includes, vehicle files, road profiles, a study's deck) and load no "
+                    "plugin the deck names")
+        ->check(CLI::ExistingDirectory);
 
   CLI11_PARSE(cli, argc, argv);
   // Ctrl-C or a batch system's SIGTERM stops a transient run at the end of a step, with its
@@ -153,12 +160,12 @@ int main(int argc, char** argv) {
   install_interrupt_handlers();
   try {
     const Registries reg = program_registries(plugins);
-    if (*check) return run_check(deck, reg);
-    if (*stat) return run_static(deck, out_dir, reg);
-    if (*modal) return run_modal(deck, n_modes, out_dir, paraview, reg);
-    if (*run) return app::run_vbi_command(deck, out_dir, paraview, reg);
-    if (*transient) return app::run_transient_command(deck, out_dir, paraview, reg);
-    if (*study) return app::run_study_command(study_file, out_dir, jobs, reg);
+    if (*check) return run_check(deck, reg, limits);
+    if (*stat) return run_static(deck, out_dir, reg, limits);
+    if (*modal) return run_modal(deck, n_modes, out_dir, paraview, reg, limits);
+    if (*run) return app::run_vbi_command(deck, out_dir, paraview, reg, limits);
+    if (*transient) return app::run_transient_command(deck, out_dir, paraview, reg, limits);
+    if (*study) return app::run_study_command(study_file, out_dir, jobs, reg, limits);
     if (*schema) return run_schema(schema_out, reg);
   } catch (const InputError& e) {
     std::cerr << "trestle: input error: " << e.what() << "\n";

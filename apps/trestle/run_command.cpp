@@ -20,8 +20,8 @@
 namespace trestle::app {
 
 int run_vbi_command(const std::string& deck_path, const std::string& out_dir, const ParaviewOverrides& paraview,
-                    const Registries& registries) {
-  const Deck deck = read_deck(deck_path, registries);
+                    const Registries& registries, const InputLimits& limits) {
+  const Deck deck = read_deck(deck_path, registries, limits);
   const auto* problem = deck.model->find_extension<vbi::VbiProblem>();
   if (!problem || problem->vehicles.empty())
     throw InputError({deck_path, 0, 0}, "the deck places no <vehicle> on the bridge: nothing to run");

@@ -1,6 +1,7 @@
 #pragma once
 #include <string>
 
+#include "core/input_limits.hpp"
 #include "core/registries.hpp"
 #include "paraview_options.hpp"
 
@@ -9,5 +10,5 @@ namespace trestle::app {
 // <analysis><transient> time step and the <vbi> coupling; prints the peaks, DAFs and lift-offs,
 // and writes the histories, events and summary to DIR, and the ParaView files to DIR/paraview.
 int run_vbi_command(const std::string& deck_path, const std::string& out_dir, const ParaviewOverrides& paraview,
-                    const Registries& registries);
+                    const Registries& registries, const InputLimits& limits = {});
 }  // namespace trestle::app

@@ -12,16 +12,17 @@
 
 namespace trestle::app {
 
-int run_study_command(const std::string& study_path, const std::string& out_dir_arg, int jobs, const Registries& registries) {
-  const StudySpec study = read_study(study_path);
-  read_deck(study.deck, registries);  // the base deck itself must be sound, with its own line numbers
+int run_study_command(const std::string& study_path, const std::string& out_dir_arg, int jobs, const Registries& registries,
+                      const InputLimits& limits) {
+  const StudySpec study = read_study(study_path, limits);
+  read_deck(study.deck, registries, limits);  // the base deck itself must be sound, with its own line numbers
   const std::string out_dir = out_dir_arg.empty() ? "." : out_dir_arg;
-  const std::vector<StudyCase> cases = write_case_decks(study, out_dir + "/" + study.name);
+  const std::vector<StudyCase> cases = write_case_decks(study, out_dir + "/" + study.name, limits);
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
   const auto n_threads = static_cast<std::size_t>(std::clamp<long>(jobs > 0 ? jobs : hw, 1, static_cast<long>(cases.size())));
   std::printf("Study '%s': %zu cases of %s on %zu thread(s)\n", study.name.c_str(), cases.size(), study.deck.c_str(), n_threads);
 
-  const std::vector<CaseOutcome> outcomes = run_study_cases(study, cases, n_threads, registries, true);
+  const std::vector<CaseOutcome> outcomes = run_study_cases(study, cases, n_threads, registries, true, limits);
   write_study_tables(study, cases, outcomes, out_dir);
   const auto failed = std::count_if(outcomes.begin(), outcomes.end(), [](const CaseOutcome& o) { return !o.ok; });
   std::cout << "  wrote " << out_dir << "/" << study.name << ".csv\n  wrote " << out_dir << "/" << study.name << ".md\n";

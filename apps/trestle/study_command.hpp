@@ -1,6 +1,7 @@
 #pragma once
 #include <string>
 
+#include "core/input_limits.hpp"
 #include "core/registries.hpp"
 
 namespace trestle::app {
@@ -9,7 +10,8 @@ namespace trestle::app {
 // on N threads, a vehicle crossing (trestle run) or a transient analysis each, and writes
 // DIR/NAME.csv and DIR/NAME.md, one row a case with its peak responses; a case that fails says
 // so in its row and the others go on. The case decks are kept in DIR/NAME/. Returns 0 when
-// every case ran, 5 otherwise.
-int run_study_command(const std::string& study_path, const std::string& out_dir, int jobs, const Registries& registries);
+// every case ran, 5 otherwise. `limits` apply to the study's deck, its includes and every case.
+int run_study_command(const std::string& study_path, const std::string& out_dir, int jobs, const Registries& registries,
+                      const InputLimits& limits = {});
 
 }  // namespace trestle::app

@@ -56,8 +56,9 @@ double peak_of(const HistoryRecorder& h, const StudyResult& r) {
 }
 
 // Runs one case deck: a vehicle crossing when it places vehicles, else its transient analysis.
-std::vector<double> run_case(const StudySpec& study, const std::string& deck_path, const Registries& registries) {
-  const Deck deck = read_deck(deck_path, registries);
+std::vector<double> run_case(const StudySpec& study, const std::string& deck_path, const Registries& registries,
+                             const InputLimits& limits) {
+  const Deck deck = read_deck(deck_path, registries, limits);
   if (!deck.transient.given) throw InputError({deck_path, 0, 0}, "the deck has no <analysis><transient> to run");
   const DofMap map(*deck.model);
   const RayleighDamping rayleigh = resolve_rayleigh(deck, map);
@@ -102,7 +103,8 @@ std::string cell_text(double v) {
 }  // namespace
 
 std::vector<CaseOutcome> run_study_cases(const StudySpec& study, const std::vector<StudyCase>& cases,
-                                         std::size_t threads, const Registries& registries, bool verbose) {
+                                         std::size_t threads, const Registries& registries, bool verbose,
+                                         const InputLimits& limits) {
   // Cases are independent: each thread takes the next one; a failure stays in its own row.
   std::vector<CaseOutcome> outcomes(cases.size());
   std::atomic<std::size_t> next{0};
@@ -116,7 +118,7 @@ std::vector<CaseOutcome> run_study_cases(const StudySpec& study, const std::vect
         continue;
       }
       try {
-        o.results = run_case(study, cases[k].deck_path, registries);
+        o.results = run_case(study, cases[k].deck_path, registries, limits);
         o.ok = true;
       } catch (const std::exception& e) {
         o.message = e.what();

@@ -21,7 +21,8 @@ struct CaseOutcome {
 // else its transient analysis. Never throws for a failing case: its outcome says why. After
 // an interrupt (core/interrupt.hpp) the running cases fail as interrupted and no more start.
 std::vector<CaseOutcome> run_study_cases(const StudySpec& study, const std::vector<StudyCase>& cases,
-                                         std::size_t threads, const Registries& registries, bool verbose);
+                                         std::size_t threads, const Registries& registries, bool verbose,
+                                         const InputLimits& limits = {});
 
 // DIR/NAME.csv and DIR/NAME.md, one row a case.
 void write_study_tables(const StudySpec& study, const std::vector<StudyCase>& cases,

@@ -83,8 +83,8 @@ void write_results(const std::string& dir, const Deck& deck, const RunStatus& st
 }  // namespace
 
 int run_transient_command(const std::string& deck_path, const std::string& out_dir, const ParaviewOverrides& paraview,
-                          const Registries& registries) {
-  const Deck deck = read_deck(deck_path, registries);
+                          const Registries& registries, const InputLimits& limits) {
+  const Deck deck = read_deck(deck_path, registries, limits);
   if (!deck.transient.given)
     throw InputError({deck_path, 0, 0}, "the deck has no <analysis><transient .../></analysis> to run");
   if (const auto* vbi = deck.model->find_extension<vbi::VbiProblem>(); vbi && !vbi->vehicles.empty())

@@ -58,11 +58,20 @@ std::string describe_bytes(double bytes) {
   return text;
 }
 
-void check_node_count(const InputLimits& limits, double n_nodes, const SourceLocation& where, const std::string& what) {
-  if (n_nodes <= limits.max_nodes) return;
-  char text[160];
-  std::snprintf(text, sizeof text, " asks for %.3g nodes (at least %s of matrices at 1 kB a node); the limit is %.3g nodes",
-                n_nodes, describe_bytes(1e3 * n_nodes).c_str(), limits.max_nodes);
+void check_model_size(const InputLimits& limits, const ModelSize& size, const SourceLocation& where, const std::string& what) {
+  const double memory = limits.max_model_bytes > 0 ? limits.max_model_bytes : physical_memory_bytes();
+  const double bytes = size.bytes();
+  if (size.nodes <= limits.max_nodes && bytes <= memory) return;
+  char text[400];
+  const int n = std::snprintf(text, sizeof text, " asks for %.3g nodes, %.3g elements and %.3g DOFs: at least %s to build and "
+                              "analyse (%.0f B a node, %.0f B an element, %.0f B a DOF)", size.nodes, size.elements, size.dofs,
+                              describe_bytes(bytes).c_str(), ModelSize::bytes_per_node, ModelSize::bytes_per_element,
+                              ModelSize::bytes_per_dof);
+  if (size.nodes > limits.max_nodes)
+    std::snprintf(text + n, sizeof text - static_cast<std::size_t>(n), "; the limit is %.3g nodes", limits.max_nodes);
+  else
+    std::snprintf(text + n, sizeof text - static_cast<std::size_t>(n), ", more than the %s %s", describe_bytes(memory).c_str(),
+                  limits.max_model_bytes > 0 ? "allowed" : "this machine has");
   throw InputError(where, what + text);
 }
 

@@ -202,8 +202,12 @@ void build_grillage(const ItemInput& in, Model& model) {
   // Refused before a node is made: the counts are checked as read, before they become ints.
   const double n_stations = static_cast<double>(p.integer("n_div")) + 1 +
                             (p.has("stations") ? static_cast<double>(p.reals("stations").size()) : 0.0);
-  check_node_count(input_limits(model), static_cast<double>(p.integer("n_lines")) * n_stations, p.where("n_div"),
-                   "grillage '" + g.id + "': n_lines x (n_div + 1)");
+  const double n_lines = static_cast<double>(p.integer("n_lines"));
+  ModelSize size;  // longitudinal members between stations, transverse ones between lines
+  size.nodes = n_lines * n_stations;
+  size.elements = n_lines * (n_stations - 1) + (n_lines - 1) * n_stations;
+  size.dofs = 6 * size.nodes;
+  check_model_size(input_limits(model), size, p.where("n_div"), "grillage '" + g.id + "': n_lines x (n_div + 1)");
   g.n_lines = static_cast<int>(p.integer("n_lines"));
   g.n_div = static_cast<int>(p.integer("n_div"));
   if (p.has("stations")) g.extra_stations = p.reals("stations");

@@ -327,29 +327,40 @@ class XmlReader {
     const ItemInput inc = item(c, src, schema);
     std::error_code ec;
     if (active_.empty()) active_.push_back(fs::weakly_canonical(src.path(), ec).string());  // the deck itself
-    fs::path file;
-    try {
-      file = input_file_path(limits_, src.path(), inc.params.text("file"), inc.params.where("file"));
-    } catch (const InputError& e) {
-      throw InputError(e.where(), "cannot include: " + e.message());
+    // A file included again from the same file is resolved, read and parsed once: the bound
+    // on includes then costs little more than the expansions themselves.
+    const auto [it, first] = included_.try_emplace({src.path(), inc.params.text("file")});
+    Included& f = it->second;
+    if (first) {
+      try {
+        f.file = input_file_path(limits_, src.path(), inc.params.text("file"), inc.params.where("file"));
+      } catch (const InputError& e) {
+        included_.erase(it);
+        throw InputError(e.where(), "cannot include: " + e.message());
+      }
+      f.key = fs::weakly_canonical(f.file, ec).string();
+      if (ec) throw InputError(inc.params.where("file"), "cannot include '" + f.file + "': " + ec.message());
+      const auto size = fs::file_size(f.file, ec);  // a file that cannot be read is reported by load()
+      f.bytes = ec ? 0.0 : static_cast<double>(size);
     }
-    const std::string key = fs::weakly_canonical(file, ec).string();
-    if (ec) throw InputError(inc.params.where("file"), "cannot include '" + file.string() + "': " + ec.message());
+    const std::string& key = f.key;
     if (std::find(active_.begin(), active_.end(), key) != active_.end()) {
       std::string chain;
-      for (const auto& f : active_) chain += fs::path(f).filename().string() + " -> ";
+      for (const auto& a : active_) chain += fs::path(a).filename().string() + " -> ";
       throw InputError(inc.params.where("file"), "include cycle: " + chain + fs::path(key).filename().string());
     }
     if (active_.size() >= 32) throw InputError(inc.where, "includes nested more than 32 deep");
-    const auto size = fs::file_size(file, ec);  // a file that cannot be read is reported by load()
-    budget_.charge(ec ? 0.0 : static_cast<double>(size), inc.where);
-    std::unique_ptr<SourceText> text;
-    try {
-      text = std::make_unique<SourceText>(SourceText::load(file.string()));
-    } catch (const InputError& e) {
-      throw InputError(inc.params.where("file"), "cannot include '" + file.string() + "': " + e.message());
+    budget_.charge(f.bytes, inc.where);
+    if (!f.root) {
+      std::unique_ptr<SourceText> text;
+      try {
+        text = std::make_unique<SourceText>(SourceText::load(f.file));
+      } catch (const InputError& e) {
+        throw InputError(inc.params.where("file"), "cannot include '" + f.file + "': " + e.message());
+      }
+      f.root = open(std::move(text), "fragment");
     }
-    pugi::xml_node root = open(std::move(text), "fragment");
+    const pugi::xml_node root = f.root;
     active_.push_back(key);
     children(root, source_of(root), resolve, valid_names, out);
     active_.pop_back();
@@ -384,6 +395,12 @@ class XmlReader {
   std::map<const void*, const SourceText*> source_of_;
   std::vector<std::string> active_;  // canonical paths of the files being included, outermost first
   IncludeBudget budget_;
+  struct Included {
+    std::string file, key;  // the path as resolved, and canonical
+    double bytes = 0;
+    pugi::xml_node root;  // parsed once, kept in documents_
+  };
+  std::map<std::pair<std::string, std::string>, Included> included_;  // by (including file, file attribute)
 };
 
 void build_model(const std::vector<ItemInput>& items, const Registries& r, Model& model) {
@@ -586,6 +603,13 @@ Deck read(std::unique_ptr<SourceText> source, const Registries& given, const Inp
   deck.model = std::make_unique<Model>(static_cast<int>(model_in->params.integer("dimension")));
   deck.model->extension<InputLimits>() = limits;
   build_model(model_in->children, registries, *deck.model);
+  // A model written out node by node is bounded by the deck's text; its analysis is refused
+  // here, before it allocates, when it cannot fit.
+  ModelSize size;
+  size.nodes = static_cast<double>(deck.model->n_nodes());
+  size.elements = static_cast<double>(deck.model->elements().size());
+  size.dofs = size.nodes * (deck.model->dimension() == 2 ? 3 : 6);
+  check_model_size(limits, size, model_in->where, "the model");
   for (const ItemInput* a : top.children_named("analysis"))
     for (const ItemInput* m : a->children_named("modal")) {
       deck.modal.n_modes = static_cast<int>(m->params.integer("n_modes"));

@@ -17,7 +17,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr int max_include_depth = 16;
+constexpr int max_include_depth = 32;  // as the deck reader
 
 // The attributes an element may have; anything else is an error at its own location.
 void check_attributes(pugi::xml_node n, const SourceText& src, std::initializer_list<const char*> allowed) {
@@ -107,7 +107,7 @@ class Expander {
       const pugi::xml_node next = c.next_sibling();
       if (c.type() == pugi::node_element && std::string_view(c.name()) == "include") {
         const SourceLocation where = src.location(c.offset_debug());
-        if (depth >= max_include_depth) throw InputError(where, "includes nested more than 16 deep");
+        if (depth >= max_include_depth) throw InputError(where, "includes nested more than 32 deep");
         const std::string file =
             input_file_path(limits_, src.path(), required(c, src, "file"), src.attribute_location(c.offset_debug(), "file"));
         std::error_code ec;

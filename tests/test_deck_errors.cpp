@@ -564,7 +564,8 @@ TEST_CASE("a grillage of 1e9 nodes is refused at n_div, with the memory it would
 </model>
 </trestle>
 )"),
-               4, 59, {"grillage 'deck': n_lines x (n_div + 1) asks for 1e+09 nodes", "at least 1 TB", "the limit is 5e+07 nodes"});
+               4, 59, {"grillage 'deck': n_lines x (n_div + 1) asks for 1e+09 nodes, 2e+09 elements and 6e+09 DOFs",
+                       "at least 5.08 TB to build and analyse", "the limit is 5e+07 nodes"});
 }
 
 TEST_CASE("histories that would not fit in memory are refused before the run") {

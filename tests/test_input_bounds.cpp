@@ -73,6 +73,9 @@ const std::string empty_fragment = "<fragment version=\"1\"/>\n";
 
 const trestle::Registries& registries() { return trestle::test::with_vbi(); }
 
+// The estimate written out independently of ModelSize, from the figures measured.
+double estimate_bytes(double nodes, double elements, double dofs) { return 300 * nodes + 680 * elements + 570 * dofs; }
+
 }  // namespace
 
 TEST_CASE("10^5 includes of one empty file stop at the 1001st, at once") {
@@ -232,4 +235,52 @@ TEST_CASE("a study's includes are bounded like a deck's") {
                                                   "<parameter name=\"x\" element=\"//node\" attribute=\"x\" values=\"1 2\"/>\n"
                                                   "<result name=\"u\" history=\"u\"/>\n</study>\n");
   expect_error_from([&] { trestle::read_study(file); }, deck, 1004, 2, {"more than 1000 includes expanded in one deck"});
+}
+
+// The estimate is ModelSize's: 300 B a node, 680 B an element, 570 B a DOF, measured with
+// `trestle check` and `trestle static` on plate grillages of 1.1e5 and 1.1e6 nodes (peak RSS;
+// docs/robustness.md shows the figures). The counts here follow from the grillage's layout.
+TEST_CASE("a grillage of 2.5e7 nodes is refused at once, with the memory it would need") {
+  // 50 lines x 500,000 stations: 2.5e7 nodes, 50 x 499,999 + 49 x 500,000 members, 1.5e8 DOFs.
+  const double nodes = 2.5e7, elements = 50 * 499999.0 + 49 * 500000.0, dofs = 6 * nodes;
+  const double bytes = estimate_bytes(nodes, elements, dofs);  // 1.27e11
+  const std::string text =
+      "<trestle version=\"1\">\n<model>\n<material id=\"s\" E=\"2e11\" nu=\"0.3\" density=\"7850\"/>\n"
+      "<grillage id=\"deck\" length=\"500\" width=\"20\" n_lines=\"50\" n_div=\"499999\" thickness=\"0.2\" material=\"s\"/>\n"
+      "</model>\n</trestle>\n";
+  if (trestle::physical_memory_bytes() >= bytes) {
+    WARN("this machine has " << trestle::physical_memory_bytes() << " bytes, more than the estimate: the default is not tested");
+  } else {
+    const auto start = std::chrono::steady_clock::now();
+    const std::string message = expect_error_from([&] { trestle::read_deck_text("big.xml", text, registries()); }, "big.xml", 4,
+                                                  58, {"grillage 'deck': n_lines x (n_div + 1) asks for 2.5e+07 nodes, 4.95e+07 "
+                                                       "elements and 1.5e+08 DOFs: at least 127 GB to build and analyse",
+                                                       "this machine has"});
+    CHECK_THAT(message, Contains(trestle::describe_bytes(trestle::physical_memory_bytes())));
+    CHECK(seconds_since(start) < 0.1);  // nothing was generated (before, 3.5 min and 7.3 GB in reading)
+  }
+  // The same bound given explicitly: refused above it, read below it (a small grillage).
+  InputLimits limits;
+  limits.max_model_bytes = 24.0 * (1 << 30);
+  expect_error_from([&] { trestle::read_deck_text("big.xml", text, registries(), limits); }, "big.xml", 4, 58,
+                    {"at least 127 GB", "more than the 25.8 GB allowed"});
+  std::string small = text;
+  small.replace(small.find("499999"), 6, "9");  // 50 x 10 nodes, 50 x 9 + 49 x 10 members, 3000 DOFs
+  limits.max_model_bytes = estimate_bytes(500, 940, 3000);
+  CHECK(trestle::read_deck_text("small.xml", small, registries(), limits).model->n_nodes() == 500);
+  limits.max_model_bytes = estimate_bytes(500, 940, 3000) - 1;
+  expect_error_from([&] { trestle::read_deck_text("small.xml", small, registries(), limits); }, "small.xml", 4, 58,
+                    {"asks for 500 nodes, 940 elements and 3e+03 DOFs"});
+}
+
+TEST_CASE("a model written node by node is refused at <model> when its analysis cannot fit") {
+  std::string nodes;
+  for (int k = 0; k < 100; ++k) nodes += "<node id=\"n" + std::to_string(k) + "\" x=\"" + std::to_string(k) + "\"/>\n";
+  const std::string text = "<trestle version=\"1\">\n<model dimension=\"2\">\n" + nodes + "</model>\n</trestle>\n";
+  InputLimits limits;
+  limits.max_model_bytes = estimate_bytes(100, 0, 300);  // 100 2D nodes: 300 DOFs
+  CHECK(trestle::read_deck_text("nodes.xml", text, registries(), limits).model->n_nodes() == 100);
+  limits.max_model_bytes -= 1;
+  expect_error_from([&] { trestle::read_deck_text("nodes.xml", text, registries(), limits); }, "nodes.xml", 2, 2,
+                    {"the model asks for 100 nodes, 0 elements and 300 DOFs: at least 201 kB"});
 }

@@ -16,7 +16,9 @@ if ! command -v clang++ >/dev/null; then
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends clang llvm >/dev/null
 fi
 sanitize="-fsanitize=address,undefined"
-CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTRESTLE_BUILD_TESTS=OFF \
+launcher=""
+command -v ccache >/dev/null && launcher="-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"
+CC=clang CXX=clang++ cmake -S . -B build-fuzz $launcher -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTRESTLE_BUILD_TESTS=OFF \
   -DTRESTLE_BUILD_FUZZERS=ON -DCMAKE_CXX_FLAGS="-O1 -g -fsanitize=fuzzer-no-link $sanitize -fno-sanitize-recover=undefined" \
   -DCMAKE_SHARED_LINKER_FLAGS="$sanitize" -DCMAKE_EXE_LINKER_FLAGS="$sanitize" >/dev/null
 mkdir -p build-fuzz

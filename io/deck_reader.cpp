@@ -100,8 +100,8 @@ std::shared_ptr<Schema> rayleigh_schema() {
   s->add(ParamSpec::real("zeta", "1", "Damping ratio at the two frequencies.").optional().non_negative().below(1));
   s->add(ParamSpec::real("f1", "Hz", "First frequency.").optional().positive());
   s->add(ParamSpec::real("f2", "Hz", "Second frequency.").optional().positive());
-  s->add(ParamSpec::integer("mode1", "First mode number (1-based), from a modal solution.").optional().at_least(1));
-  s->add(ParamSpec::integer("mode2", "Second mode number.").optional().at_least(1));
+  s->add(ParamSpec::integer("mode1", "First mode number (1-based), from a modal solution.").optional().at_least(1).at_most(10000));
+  s->add(ParamSpec::integer("mode2", "Second mode number.").optional().at_least(1).at_most(10000));
   s->add(ParamSpec::real("alpha", "1/s", "Mass-proportional coefficient.").optional().non_negative());
   s->add(ParamSpec::real("beta", "s", "Stiffness-proportional coefficient.").optional().non_negative());
   return s;
@@ -109,7 +109,7 @@ std::shared_ptr<Schema> rayleigh_schema() {
 
 std::shared_ptr<Schema> modal_damping_schema() {
   auto s = std::make_shared<Schema>("modal_damping", "Modal method: the damping ratio of one mode (replaces Rayleigh's for that mode).");
-  s->add(ParamSpec::integer("mode", "Mode number (1-based).").at_least(1));
+  s->add(ParamSpec::integer("mode", "Mode number (1-based).").at_least(1).at_most(10000));
   s->add(ParamSpec::real("zeta", "1", "Damping ratio.").non_negative().below(1));
   return s;
 }
@@ -138,7 +138,7 @@ std::shared_ptr<Schema> recorder_schema(const char* name, const char* doc, bool 
   if (element) s->add(ParamSpec::text("element", "The element id."));
   if (node && !element && std::string_view(name) == "node_history")
     s->add(ParamSpec::choice("quantity", {"displacement", "velocity", "acceleration"}, "What to record.").defaults_to("displacement"));
-  s->add(ParamSpec::integer("every", "Record every k-th step (peaks use every step).").defaults_to("1").at_least(1));
+  s->add(ParamSpec::integer("every", "Record every k-th step (peaks use every step).").defaults_to("1").at_least(1).at_most(1e9));
   return s;
 }
 
@@ -150,7 +150,7 @@ std::shared_ptr<Schema> paraview_schema() {
       "with the defaults.");
   s->add(ParamSpec::boolean("enabled", "Write them at all.").defaults_to("true"));
   s->add(ParamSpec::integer("every", "Write every k-th step (0: the smallest k that writes at most 250 frames).")
-             .defaults_to("0").at_least(0));
+             .defaults_to("0").at_least(0).at_most(1e9));
   s->add(ParamSpec::real("start", "s", "Write no step before this time.").optional());
   s->add(ParamSpec::real("end", "s", "Write no step after this time.").optional());
   s->add(ParamSpec::real("vehicle_exaggeration", "-", "Factor on the vehicle bodies' motion (bounce, pitch, roll) as drawn.")
@@ -179,9 +179,9 @@ std::shared_ptr<Schema> displacement_ref_schema() {
 std::shared_ptr<Schema> frequency_ref_schema() {
   auto s = std::make_shared<Schema>("frequency", "A reference natural frequency printed beside Trestle's by trestle modal. Give mode, or direction (and rank).");
   s->add(ParamSpec::text("label", "Where the value comes from."));
-  s->add(ParamSpec::integer("mode", "1-based mode number.").optional().at_least(1));
+  s->add(ParamSpec::integer("mode", "1-based mode number.").optional().at_least(1).at_most(10000));
   s->add(ParamSpec::choice("direction", {"x", "y", "z"}, "Compare with the rank-th mode whose effective mass is largest in this direction.").optional());
-  s->add(ParamSpec::integer("rank", "With direction: 1 for the first such mode.").defaults_to("1").at_least(1));
+  s->add(ParamSpec::integer("rank", "With direction: 1 for the first such mode.").defaults_to("1").at_least(1).at_most(10000));
   s->add(ParamSpec::real("value", "Hz", "The reference frequency.").positive());
   return s;
 }

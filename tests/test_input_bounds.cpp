@@ -284,3 +284,19 @@ TEST_CASE("a model written node by node is refused at <model> when its analysis 
   expect_error_from([&] { trestle::read_deck_text("nodes.xml", text, registries(), limits); }, "nodes.xml", 2, 2,
                     {"the model asks for 100 nodes, 0 elements and 300 DOFs: at least 201 kB"});
 }
+
+// Found by fuzz_end_to_end: mode1="9223372036854775807" became the int -1, and the Rayleigh
+// damping read omega_squared[-2]. Every mode number (and every count kept in an int) is now
+// bounded by its schema, so it is refused at the attribute as written.
+TEST_CASE("mode numbers and step counts beyond an int are refused at their attribute") {
+  auto analysis = [](const std::string& children) {
+    return "<trestle version=\"1\">\n<model><node id=\"a\"/></model>\n<analysis>\n" + children + "\n</analysis>\n</trestle>\n";
+  };
+  expect_error_from([&] { trestle::read_deck_text("r.xml", analysis("<rayleigh zeta=\"0.03\" mode1=\"9223372036854775807\" mode2=\"4\"/>"), registries()); },
+                    "r.xml", 4, 23, {"mode1", "10000"});
+  expect_error_from([&] { trestle::read_deck_text("r.xml", analysis("<modal_damping mode=\"4294967297\" zeta=\"0.02\"/>"), registries()); },
+                    "r.xml", 4, 16, {"mode", "10000"});
+  const std::string recorder = "<trestle version=\"1\">\n<model><node id=\"a\"/></model>\n<recorders>\n"
+                               "<node_history name=\"u\" node=\"a\" dofs=\"ux\" every=\"4294967297\"/>\n</recorders>\n</trestle>\n";
+  expect_error_from([&] { trestle::read_deck_text("r.xml", recorder, registries()); }, "r.xml", 4, 43, {"every"});
+}

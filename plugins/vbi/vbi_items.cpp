@@ -434,7 +434,7 @@ Schema vbi_schema() {
                           "iterative: the seed paper's separation iteration on the contact forces; monolithic: vehicles and bridge solved together each step.")
             .defaults_to("iterative"));
   s.add(ParamSpec::real("tolerance", "1", "Iterative: relative change of the bridge displacement that ends the iteration.").defaults_to("1e-8").positive());
-  s.add(ParamSpec::integer("max_iterations", "Iterative: iterations allowed per step.").defaults_to("50").at_least(1));
+  s.add(ParamSpec::integer("max_iterations", "Iterative: iterations allowed per step.").defaults_to("50").at_least(1).at_most(1000000));
   s.add(ParamSpec::choice("relaxation", {"none", "fixed", "aitken"}, "Under-relaxation of the contact forces between iterations.").defaults_to("none"));
   s.add(ParamSpec::real("omega", "1", "Fixed relaxation factor (Aitken: the first one).").defaults_to("1").positive().at_most(1));
   s.add(ParamSpec::choice("on_failure", {"stop", "warn"}, "A step that does not converge stops the run, or warns and goes on.").defaults_to("stop"));

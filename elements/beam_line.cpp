@@ -84,8 +84,12 @@ void build_beam_line(const ItemInput& in, Model& model) {
     if (!(L > 0)) throw InputError(p.where("spans"), "beam_line '" + id + "': every span must be longer than 0");
   const double length = std::accumulate(spans.begin(), spans.end(), 0.0), tol = 1e-9 * length;
   const auto n_div = p.integer("n_div");
-  check_node_count(input_limits(model), static_cast<double>(n_div) * static_cast<double>(spans.size()) + 1, p.where("n_div"),
-                   "beam_line '" + id + "': spans x n_div + 1");
+  // Refused before a node is made, by the memory the line would need (core/input_limits.hpp).
+  ModelSize size;
+  size.nodes = static_cast<double>(n_div) * static_cast<double>(spans.size()) + 1;
+  size.elements = size.nodes - 1;
+  size.dofs = (three_d ? 6 : 3) * size.nodes;
+  check_model_size(input_limits(model), size, p.where("n_div"), "beam_line '" + id + "': spans x n_div + 1");
   // Stations: the uniform divisions of each span, the supports and the named stations.
   std::vector<double> xs;
   double x0 = 0;

@@ -100,8 +100,8 @@ std::shared_ptr<Schema> rayleigh_schema() {
   s->add(ParamSpec::real("zeta", "1", "Damping ratio at the two frequencies.").optional().non_negative().below(1));
   s->add(ParamSpec::real("f1", "Hz", "First frequency.").optional().positive());
   s->add(ParamSpec::real("f2", "Hz", "Second frequency.").optional().positive());
-  s->add(ParamSpec::integer("mode1", "First mode number (1-based), from a modal solution.").optional().at_least(1));
-  s->add(ParamSpec::integer("mode2", "Second mode number.").optional().at_least(1));
+  s->add(ParamSpec::integer("mode1", "First mode number (1-based), from a modal solution.").optional().at_least(1).at_most(10000));
+  s->add(ParamSpec::integer("mode2", "Second mode number.").optional().at_least(1).at_most(10000));
   s->add(ParamSpec::real("alpha", "1/s", "Mass-proportional coefficient.").optional().non_negative());
   s->add(ParamSpec::real("beta", "s", "Stiffness-proportional coefficient.").optional().non_negative());
   return s;
@@ -109,7 +109,7 @@ std::shared_ptr<Schema> rayleigh_schema() {
 
 std::shared_ptr<Schema> modal_damping_schema() {
   auto s = std::make_shared<Schema>("modal_damping", "Modal method: the damping ratio of one mode (replaces Rayleigh's for that mode).");
-  s->add(ParamSpec::integer("mode", "Mode number (1-based).").at_least(1));
+  s->add(ParamSpec::integer("mode", "Mode number (1-based).").at_least(1).at_most(10000));
   s->add(ParamSpec::real("zeta", "1", "Damping ratio.").non_negative().below(1));
   return s;
 }
@@ -138,7 +138,7 @@ std::shared_ptr<Schema> recorder_schema(const char* name, const char* doc, bool 
   if (element) s->add(ParamSpec::text("element", "The element id."));
   if (node && !element && std::string_view(name) == "node_history")
     s->add(ParamSpec::choice("quantity", {"displacement", "velocity", "acceleration"}, "What to record.").defaults_to("displacement"));
-  s->add(ParamSpec::integer("every", "Record every k-th step (peaks use every step).").defaults_to("1").at_least(1));
+  s->add(ParamSpec::integer("every", "Record every k-th step (peaks use every step).").defaults_to("1").at_least(1).at_most(1e9));
   return s;
 }
 
@@ -150,7 +150,7 @@ std::shared_ptr<Schema> paraview_schema() {
       "with the defaults.");
   s->add(ParamSpec::boolean("enabled", "Write them at all.").defaults_to("true"));
   s->add(ParamSpec::integer("every", "Write every k-th step (0: the smallest k that writes at most 250 frames).")
-             .defaults_to("0").at_least(0));
+             .defaults_to("0").at_least(0).at_most(1e9));
   s->add(ParamSpec::real("start", "s", "Write no step before this time.").optional());
   s->add(ParamSpec::real("end", "s", "Write no step after this time.").optional());
   s->add(ParamSpec::real("vehicle_exaggeration", "-", "Factor on the vehicle bodies' motion (bounce, pitch, roll) as drawn.")
@@ -179,9 +179,9 @@ std::shared_ptr<Schema> displacement_ref_schema() {
 std::shared_ptr<Schema> frequency_ref_schema() {
   auto s = std::make_shared<Schema>("frequency", "A reference natural frequency printed beside Trestle's by trestle modal. Give mode, or direction (and rank).");
   s->add(ParamSpec::text("label", "Where the value comes from."));
-  s->add(ParamSpec::integer("mode", "1-based mode number.").optional().at_least(1));
+  s->add(ParamSpec::integer("mode", "1-based mode number.").optional().at_least(1).at_most(10000));
   s->add(ParamSpec::choice("direction", {"x", "y", "z"}, "Compare with the rank-th mode whose effective mass is largest in this direction.").optional());
-  s->add(ParamSpec::integer("rank", "With direction: 1 for the first such mode.").defaults_to("1").at_least(1));
+  s->add(ParamSpec::integer("rank", "With direction: 1 for the first such mode.").defaults_to("1").at_least(1).at_most(10000));
   s->add(ParamSpec::real("value", "Hz", "The reference frequency.").positive());
   return s;
 }
@@ -198,7 +198,7 @@ using ChildResolver = std::function<const Schema*(std::string_view tag)>;
 
 class XmlReader {
  public:
-  XmlReader(const Registries& r, const InputLimits& limits) : registries_(&r), limits_(limits) {}
+  XmlReader(const Registries& r, const InputLimits& limits) : registries_(&r), limits_(limits), budget_(limits) {}
 
   // Parses a document and returns its root element, checking that it is `<expected_root>`
   // with a supported version.
@@ -327,27 +327,40 @@ class XmlReader {
     const ItemInput inc = item(c, src, schema);
     std::error_code ec;
     if (active_.empty()) active_.push_back(fs::weakly_canonical(src.path(), ec).string());  // the deck itself
-    fs::path file;
-    try {
-      file = input_file_path(limits_, src.path(), inc.params.text("file"), inc.params.where("file"));
-    } catch (const InputError& e) {
-      throw InputError(e.where(), "cannot include: " + e.message());
+    // A file included again from the same file is resolved, read and parsed once: the bound
+    // on includes then costs little more than the expansions themselves.
+    const auto [it, first] = included_.try_emplace({src.path(), inc.params.text("file")});
+    Included& f = it->second;
+    if (first) {
+      try {
+        f.file = input_file_path(limits_, src.path(), inc.params.text("file"), inc.params.where("file"));
+      } catch (const InputError& e) {
+        included_.erase(it);
+        throw InputError(e.where(), "cannot include: " + e.message());
+      }
+      f.key = fs::weakly_canonical(f.file, ec).string();
+      if (ec) throw InputError(inc.params.where("file"), "cannot include '" + f.file + "': " + ec.message());
+      const auto size = fs::file_size(f.file, ec);  // a file that cannot be read is reported by load()
+      f.bytes = ec ? 0.0 : static_cast<double>(size);
     }
-    const std::string key = fs::weakly_canonical(file, ec).string();
-    if (ec) throw InputError(inc.params.where("file"), "cannot include '" + file.string() + "': " + ec.message());
+    const std::string& key = f.key;
     if (std::find(active_.begin(), active_.end(), key) != active_.end()) {
       std::string chain;
-      for (const auto& f : active_) chain += fs::path(f).filename().string() + " -> ";
+      for (const auto& a : active_) chain += fs::path(a).filename().string() + " -> ";
       throw InputError(inc.params.where("file"), "include cycle: " + chain + fs::path(key).filename().string());
     }
     if (active_.size() >= 32) throw InputError(inc.where, "includes nested more than 32 deep");
-    std::unique_ptr<SourceText> text;
-    try {
-      text = std::make_unique<SourceText>(SourceText::load(file.string()));
-    } catch (const InputError& e) {
-      throw InputError(inc.params.where("file"), "cannot include '" + file.string() + "': " + e.message());
+    budget_.charge(f.bytes, inc.where);
+    if (!f.root) {
+      std::unique_ptr<SourceText> text;
+      try {
+        text = std::make_unique<SourceText>(SourceText::load(f.file));
+      } catch (const InputError& e) {
+        throw InputError(inc.params.where("file"), "cannot include '" + f.file + "': " + e.message());
+      }
+      f.root = open(std::move(text), "fragment");
     }
-    pugi::xml_node root = open(std::move(text), "fragment");
+    const pugi::xml_node root = f.root;
     active_.push_back(key);
     children(root, source_of(root), resolve, valid_names, out);
     active_.pop_back();
@@ -381,6 +394,13 @@ class XmlReader {
   std::vector<std::unique_ptr<SourceText>> sources_;
   std::map<const void*, const SourceText*> source_of_;
   std::vector<std::string> active_;  // canonical paths of the files being included, outermost first
+  IncludeBudget budget_;
+  struct Included {
+    std::string file, key;  // the path as resolved, and canonical
+    double bytes = 0;
+    pugi::xml_node root;  // parsed once, kept in documents_
+  };
+  std::map<std::pair<std::string, std::string>, Included> included_;  // by (including file, file attribute)
 };
 
 void build_model(const std::vector<ItemInput>& items, const Registries& r, Model& model) {
@@ -583,6 +603,13 @@ Deck read(std::unique_ptr<SourceText> source, const Registries& given, const Inp
   deck.model = std::make_unique<Model>(static_cast<int>(model_in->params.integer("dimension")));
   deck.model->extension<InputLimits>() = limits;
   build_model(model_in->children, registries, *deck.model);
+  // A model written out node by node is bounded by the deck's text; its analysis is refused
+  // here, before it allocates, when it cannot fit.
+  ModelSize size;
+  size.nodes = static_cast<double>(deck.model->n_nodes());
+  size.elements = static_cast<double>(deck.model->elements().size());
+  size.dofs = size.nodes * (deck.model->dimension() == 2 ? 3 : 6);
+  check_model_size(limits, size, model_in->where, "the model");
   for (const ItemInput* a : top.children_named("analysis"))
     for (const ItemInput* m : a->children_named("modal")) {
       deck.modal.n_modes = static_cast<int>(m->params.integer("n_modes"));

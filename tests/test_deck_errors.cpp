@@ -571,7 +571,22 @@ TEST_CASE("a grillage of 1e9 nodes is refused at n_div, with the memory it would
 </model>
 </trestle>
 )"),
-               4, 59, {"grillage 'deck': n_lines x (n_div + 1) asks for 1e+09 nodes", "at least 1 TB", "the limit is 5e+07 nodes"});
+               4, 59, {"grillage 'deck': n_lines x (n_div + 1) asks for 1e+09 nodes, 2e+09 elements and 6e+09 DOFs",
+                       "at least 5.08 TB to build and analyse", "the limit is 5e+07 nodes"});
+}
+
+TEST_CASE("a beam_line of 2e9 nodes is refused at n_div, before a node is made") {
+  // Two spans of 1e9 divisions: 2e9 + 1 nodes, 2e9 elements, 6e9 DOFs of a 2D line.
+  expect_error(lines(R"(
+<trestle version="1">
+<model dimension="2">
+<material id="s" E="2e11" nu="0.3" density="7850"/><section id="r" A="0.02" Iy="6.7e-5"/>
+<beam_line id="b" spans="10 10" n_div="1000000000" material="s" section="r"/>
+</model>
+</trestle>
+)"),
+               4, 33, {"beam_line 'b': spans x n_div + 1 asks for 2e+09 nodes, 2e+09 elements and 6e+09 DOFs",
+                       "the limit is 5e+07 nodes"});
 }
 
 TEST_CASE("histories that would not fit in memory are refused before the run") {

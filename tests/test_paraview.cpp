@@ -512,6 +512,7 @@ TEST_CASE("without exaggeration the body is drawn where its DOFs put it") {
     car->GetPoint(corner, q);
     CHECK_THAT(q[2], WithinAbs(lane_z + 2 * R + vm.body_point(q[0] - centre_x, q[1]).dot(run.vehicle_state(0).u), 1e-12));
   }
+}
 
 TEST_CASE("a .pvd follows its frames, and a second signal removes the frames it does not list yet") {
   const std::string dir = fresh_dir("unlisted");

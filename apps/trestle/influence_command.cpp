@@ -54,8 +54,8 @@ std::vector<std::string> write_line(const std::string& dir, const vbi::Influence
 }  // namespace
 
 int run_influence_command(const std::string& deck_path, const std::string& out_dir, bool paraview,
-                          const Registries& registries) {
-  const Deck deck = read_deck(deck_path, registries);
+                          const Registries& registries, const InputLimits& limits) {
+  const Deck deck = read_deck(deck_path, registries, limits);
   const DofMap map(*deck.model);
   print_model_summary(std::cout, deck, map);
   const auto recorders = make_recorders(deck, map, {});

@@ -1,6 +1,7 @@
 #pragma once
 #include <string>
 
+#include "core/input_limits.hpp"
 #include "core/registries.hpp"
 
 namespace trestle::app {
@@ -9,5 +10,5 @@ namespace trestle::app {
 // DIR/influence_ID.csv, DIR/envelope_ID.csv, DIR/influence_ID.svg and, for a surface,
 // DIR/paraview/influence_ID.vtp.
 int run_influence_command(const std::string& deck_path, const std::string& out_dir, bool paraview,
-                          const Registries& registries);
+                          const Registries& registries, const InputLimits& limits = {});
 }  // namespace trestle::app

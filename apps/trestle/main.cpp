@@ -45,8 +45,8 @@ void print_written(const std::vector<std::string>& files) {
   for (const auto& f : files) std::cout << "  wrote " << f << "\n";
 }
 
-int run_check(const std::string& deck_path, const Registries& reg) {
-  const Deck deck = read_deck(deck_path, reg);
+int run_check(const std::string& deck_path, const Registries& reg, const InputLimits& limits) {
+  const Deck deck = read_deck(deck_path, reg, limits);
   const DofMap map(*deck.model);
   if (deck.transient.given) app::check_recorder_names(deck, app::time_command_of(deck));
   std::cout << deck_path << ": ok\n";
@@ -55,8 +55,8 @@ int run_check(const std::string& deck_path, const Registries& reg) {
 }
 
 int run_modal(const std::string& deck_path, int n_modes, const std::string& out_dir,
-              const app::ParaviewOverrides& paraview, const Registries& reg) {
-  const Deck deck = read_deck(deck_path, reg);
+              const app::ParaviewOverrides& paraview, const Registries& reg, const InputLimits& limits) {
+  const Deck deck = read_deck(deck_path, reg, limits);
   const DofMap map(*deck.model);
   app::print_model_summary(std::cout, deck, map);
   ModalOptions o;
@@ -180,6 +180,13 @@ int main(int argc, char** argv) {
   auto* schema = cli.add_subcommand("schema", "Print the deck reference generated from the parameter schemas (Markdown)");
   schema->add_option("--out", schema_out, "Write to this file instead of standard output");
   for (CLI::App* sub : {check, stat, modal, transient, run, influence, study, schema}) add_plugin_option(sub);
+  // Confinement for decks and studies from someone else (docs/robustness.md).
+  InputLimits limits;
+  for (CLI::App* sub : {check, stat, modal, transient, run, influence, study})
+    sub->add_option("--root", limits.file_root,
+                    "Read no file outside DIR (includes, vehicle files, road profiles, a study's deck) and load no "
+                    "plugin the deck names")
+        ->check(CLI::ExistingDirectory);
 
   for (CLI::App* sub : {stat, modal, transient, run, study})
     if (CLI::Option* out = sub->get_option_no_throw("--out")) out->check(directory_name);
@@ -200,13 +207,13 @@ int main(int argc, char** argv) {
   install_interrupt_handlers();
   try {
     const Registries reg = program_registries(plugins);
-    if (*check) return run_check(deck, reg);
-    if (*stat) return app::run_static_command(deck, out_dir, travel, reg);
-    if (*modal) return run_modal(deck, n_modes, out_dir, paraview, reg);
-    if (*run) return app::run_vbi_command(deck, out_dir, paraview, reg, quiet);
-    if (*transient) return app::run_transient_command(deck, out_dir, paraview, reg);
-    if (*influence) return app::run_influence_command(deck, out_dir, !paraview.off, reg);
-    if (*study) return app::run_study_command(study_file, out_dir, jobs, reg);
+    if (*check) return run_check(deck, reg, limits);
+    if (*stat) return app::run_static_command(deck, out_dir, travel, reg, limits);
+    if (*modal) return run_modal(deck, n_modes, out_dir, paraview, reg, limits);
+    if (*run) return app::run_vbi_command(deck, out_dir, paraview, reg, quiet, limits);
+    if (*transient) return app::run_transient_command(deck, out_dir, paraview, reg, limits);
+    if (*influence) return app::run_influence_command(deck, out_dir, !paraview.off, reg, limits);
+    if (*study) return app::run_study_command(study_file, out_dir, jobs, reg, limits);
     if (*schema) return run_schema(schema_out, reg);
   } catch (const OutputFolderBusy& e) {
     std::cerr << "trestle: " << e.what() << "\n";

@@ -52,8 +52,8 @@ std::string peak_window_text(const vbi::PeakWindow& w, std::pair<double, double>
 }  // namespace
 
 int run_vbi_command(const std::string& deck_path, const std::string& out_dir, const ParaviewOverrides& paraview,
-                    const Registries& registries, bool quiet) {
-  const Deck deck = read_deck(deck_path, registries);
+                    const Registries& registries, bool quiet, const InputLimits& limits) {
+  const Deck deck = read_deck(deck_path, registries, limits);
   const auto* problem = deck.model->find_extension<vbi::VbiProblem>();
   if (!problem || problem->vehicles.empty())
     throw InputError({deck_path, 0, 0}, "the deck places no <vehicle> on the bridge: nothing to run");

@@ -30,8 +30,8 @@ std::string travel_folder(const std::string& out_dir, double d) {
 }  // namespace
 
 int run_static_command(const std::string& deck_path, const std::string& out_dir, const std::vector<double>& travel,
-                       const Registries& registries) {
-  const Deck deck = read_deck(deck_path, registries);
+                       const Registries& registries, const InputLimits& limits) {
+  const Deck deck = read_deck(deck_path, registries, limits);
   const DofMap map(*deck.model);
   print_model_summary(std::cout, deck, map);
   const auto* problem = deck.model->find_extension<vbi::VbiProblem>();

@@ -2,6 +2,7 @@
 #include <string>
 #include <vector>
 
+#include "core/input_limits.hpp"
 #include "core/registries.hpp"
 
 namespace trestle::app {
@@ -10,5 +11,5 @@ namespace trestle::app {
 // (default 0: at its start). One travel writes DIR/displacements.csv and reactions.csv;
 // several write one folder each, DIR/travel_D/.
 int run_static_command(const std::string& deck_path, const std::string& out_dir, const std::vector<double>& travel,
-                       const Registries& registries);
+                       const Registries& registries, const InputLimits& limits = {});
 }  // namespace trestle::app

@@ -49,6 +49,12 @@ class Element {
   // The same in the element's own axes where it has them (a beam: N, Vy, Vz, T, My, Mz at each
   // end); the default is the global form.
   virtual Eigen::VectorXd local_end_forces(const Eigen::VectorXd& u) const { return nodal_forces(u); }
+  // Line elements: the end forces, laid out and in axes as local_end_forces(), of the member
+  // held fixed at both ends under a point force `force` (global components) at fraction xi:
+  // minus its work-equivalent nodal load N(xi)' force in local axes. While the force stands on
+  // the member, its true end forces are local_end_forces(u) plus these. Empty for elements
+  // that carry no loads between their nodes.
+  virtual Eigen::VectorXd fixed_end_forces(double /*xi*/, const Vec3& /*force*/) const { return {}; }
 
   // Line elements: the 3 x n matrix N(xi) that maps the element's DOFs to the global
   // translation of the point at fraction xi (0..1) of its length, with the element's own

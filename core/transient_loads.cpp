@@ -7,6 +7,7 @@ void SparseLoad::clear() {
   free_value.clear();
   fixed_index.clear();
   fixed_value.clear();
+  point_forces.clear();
 }
 
 void SparseLoad::scatter(Eigen::VectorXd& f) const {
@@ -38,6 +39,11 @@ void add_deck_point_force(const DofMap& map, const DeckPoint& p, double force_do
     const auto& dofs = part.element->dofs();
     for (std::size_t i = 0; i < dofs.size(); ++i) add_dof(map, dofs[i].node, dofs[i].dof, f[static_cast<Eigen::Index>(i)], out);
   }
+  add_deck_point_forces(p, force_down, out.point_forces);
+}
+
+void add_deck_point_forces(const DeckPoint& p, double force_down, std::vector<ElementPointForce>& out) {
+  for (const auto& part : p.parts) out.push_back({part.element, part.xi, {0.0, 0.0, -force_down * part.weight}});
 }
 
 void TransientLoads::evaluate(double t, SparseLoad& out) const {
@@ -120,6 +126,7 @@ void TransientLoads::attached_masses(double t, std::vector<AttachedMass>& out) c
       AttachedMass am;
       am.mass = a.mass;
       am.speed = m->speed();
+      am.point = p;
       deck_point_rows(map_, p, am);
       out.push_back(std::move(am));
     }

@@ -12,12 +12,21 @@
 
 namespace trestle {
 
-// Contributions to the free DOFs (eq >= 0) and to fixed DOFs (for reactions).
+// A point force standing on a line element between its nodes (global components, N).
+struct ElementPointForce {
+  const Element* element;
+  double xi;
+  Vec3 force;
+};
+
+// Contributions to the free DOFs (eq >= 0) and to fixed DOFs (for reactions), and the point
+// forces behind them that stand on line elements (for the members' true end forces).
 struct SparseLoad {
   std::vector<int> free_eq;
   std::vector<double> free_value;
   std::vector<int> fixed_index;
   std::vector<double> fixed_value;
+  std::vector<ElementPointForce> point_forces;
   void clear();
   void scatter(Eigen::VectorXd& f_free) const;  // adds into a dense free-DOF vector
 };
@@ -40,6 +49,7 @@ void deck_point_rows(const DofMap& map, const DeckPoint& point, DeckPointRows& r
 // (the convective terms of a moving point): mass, damping-like and stiffness-like rank-one
 // terms m N'(N), m N'(2 s' N'), m N'(s'^2 N'' + s'' N').
 struct AttachedMass : DeckPointRows {
+  DeckPoint point;  // for the members' end forces (its inertia force stands on them)
   double mass = 0;
   double speed = 0;         // s', m/s
   double acceleration = 0;  // s'', m/s^2
@@ -50,8 +60,10 @@ struct AttachedMass : DeckPointRows {
 void add_lane_equations(const DofMap& map, const Lane& lane, std::vector<int>& eqs);
 
 // Adds the work-equivalent nodal loads N' F of a downward force at a deck point (free DOFs and,
-// for a point over a support, fixed ones).
+// for a point over a support, fixed ones), and each part's share to the point forces.
 void add_deck_point_force(const DofMap& map, const DeckPoint& point, double force_down, SparseLoad& out);
+// Adds each part's share of a downward force at a deck point to `out` (point forces only).
+void add_deck_point_forces(const DeckPoint& point, double force_down, std::vector<ElementPointForce>& out);
 
 class TransientLoads {
  public:

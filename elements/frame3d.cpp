@@ -111,4 +111,11 @@ Eigen::VectorXd Frame3d::local_end_forces(const Eigen::VectorXd& u) const {
 Eigen::MatrixXd Frame3d::stiffness() const { return to_global(local_stiffness()); }
 Eigen::MatrixXd Frame3d::mass() const { return to_global(local_mass()); }
 
+// Both local_end_forces() are T K u (T: local DOFs from global), so the fixed-end forces are
+// -T N' F with the same interpolation that spreads the force onto the nodes.
+Eigen::VectorXd Frame3d::fixed_end_forces(double xi, const Vec3& force) const {
+  const Eigen::Vector3d f(force[0], force[1], force[2]);
+  return -(transformation() * (interpolation(xi).transpose() * f));
+}
+
 }  // namespace trestle

@@ -130,6 +130,10 @@ std::vector<HistoryRecorder::Channel> element_channels(const RecorderSpec& r, co
       Eigen::VectorXd u(static_cast<Eigen::Index>(eqs.size()));
       for (std::size_t i = 0; i < eqs.size(); ++i) u[static_cast<Eigen::Index>(i)] = eqs[i] >= 0 ? v.displacement(eqs[i]) : 0.0;
       cache->forces = e.local_end_forces(u);
+      // A load standing on the member between its nodes: K u misses its fixed-end forces.
+      if (v.load)
+        for (const ElementPointForce& p : v.load->point_forces)
+          if (p.element == &e) cache->forces += e.fixed_end_forces(p.xi, p.force);
       cache->step = v.step;
       cache->t = v.t;
     }

@@ -82,6 +82,21 @@ bool stop_requested(TransientStats& stats, long step, double t) {
   return stats.interrupted_by != 0;
 }
 
+// A moving mass presses on the deck with m (g + z''), its weight already among the loads: its
+// inertia m z'' (the convective terms of a moving point included) joins the point forces that
+// stand on the members. The rows are local to the integrated block, like the state.
+void add_inertia_forces(const std::vector<AttachedMass>& masses, const DynamicState& x, SparseLoad& load) {
+  for (const AttachedMass& m : masses) {
+    double z2 = 0;
+    for (std::size_t k = 0; k < m.eq.size(); ++k) {
+      const auto i = static_cast<Eigen::Index>(m.eq[k]);
+      z2 += m.shape[k] * x.a[i] + 2 * m.speed * m.slope[k] * x.v[i] +
+            (m.speed * m.speed * m.curvature[k] + m.acceleration * m.slope[k]) * x.u[i];
+    }
+    add_deck_point_forces(m.point, m.mass * z2, load.point_forces);
+  }
+}
+
 Eigen::VectorXd dense(const SparseLoad& l, Eigen::Index n) {
   Eigen::VectorXd f = Eigen::VectorXd::Zero(n);
   l.scatter(f);
@@ -152,6 +167,7 @@ TransientStats run_direct(const Model& model, const DofMap& map, const Transient
   });
   GeneralizedAlpha& integrator = *integrator_owner;
   StateResponse view(integrator.state(), eqs);
+  add_inertia_forces(masses, integrator.state(), load);
   notify(observers, view, 0, s.t0, load);
   const ResponseGuard guard = structure_guard(model, map, "structure", &eqs);
   TransientStats stats;
@@ -164,6 +180,7 @@ TransientStats run_direct(const Model& model, const DofMap& map, const Transient
     if (loads.has_moving_masses()) attach_masses(t);
     guard.check(integrator.solve_step(f), step);
     integrator.commit();
+    add_inertia_forces(masses, integrator.state(), load);
     notify(observers, view, step, t, load);
     if (stop_requested(stats, step, t)) break;
   }

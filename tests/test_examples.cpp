@@ -120,11 +120,12 @@ TEST_CASE("examples/highway-bridge: influence lines, the parked truck and the cr
   // The README's table (printed to 4 digits).
   const auto ue = vbi::envelope(unit), te = vbi::envelope(truck);
   CHECK_THAT(ue[uz].min, WithinRel(-1.166e-08, 5e-4));
-  CHECK_THAT(ue[my2].min, WithinRel(-2.729, 5e-4));
+  CHECK_THAT(ue[my2].min, WithinRel(-2.703, 5e-4));
+  CHECK(ue[my2].at_min == 50);  // the line's cusp: the load at the section
   CHECK_THAT(ue[pier].max, WithinRel(0.7004, 5e-4));
   CHECK_THAT(te[uz].min, WithinRel(-3.879e-3, 5e-4));
   CHECK_THAT(te[uz].at_min, WithinAbs(57.1, 0.01));
-  CHECK_THAT(te[my2].min, WithinRel(-613.1e3, 5e-4));
+  CHECK_THAT(te[my2].min, WithinRel(-603.4e3, 5e-4));
   CHECK_THAT(te[pier].max, WithinRel(206.2e3, 5e-4));
 
   // The parked truck: trestle static's deflection is the truck's influence line there.
@@ -165,14 +166,17 @@ TEST_CASE("examples/highway-bridge: influence lines, the parked truck and the cr
     CHECK_THAT(*find(it, name).daf(), WithinRel(*find(mono, name).daf(), 1e-6));
   }
   CHECK_THAT(*find(it, "midspan:deck.2.31_uz").daf(), WithinAbs(1.110, 5e-4));
-  CHECK_THAT(*find(it, "girder:deck.L2.30_My2").daf(), WithinAbs(1.115, 5e-4));
+  CHECK_THAT(*find(it, "girder:deck.L2.30_My2").daf(), WithinAbs(1.108, 5e-4));
   CHECK_THAT(*find(it, "pier:deck.2.21_reaction_uz").daf(), WithinAbs(1.059, 5e-4));
-  CHECK_THAT(find(it, "girder:deck.L2.30_My2").dynamic_peak, WithinRel(-683.6e3, 5e-4));
+  CHECK_THAT(find(it, "girder:deck.L2.30_My2").dynamic_peak, WithinRel(-669.4e3, 5e-4));
   CHECK_THAT(find(it, "pier:deck.2.21_reaction_uz").dynamic_peak, WithinRel(218.4e3, 5e-4));
   for (const auto& [name, k, lo] : {std::tuple{"midspan:deck.2.31_uz", uz, true}, std::tuple{"girder:deck.L2.30_My2", my2, true},
                                     std::tuple{"pier:deck.2.21_reaction_uz", pier, false}}) {
     const double crawl = find(it, name).static_peak, line = lo ? te[k].min : te[k].max;
     CHECK(std::abs(crawl) >= std::abs(line) * (1 - 1e-12));
-    CHECK_THAT(crawl, WithinRel(line, 1e-3));
+    // The moment's line is pointed where an axle stands over the section, which the 0.5 m
+    // samples straddle: there the crawl is 0.13 % beyond them; the smooth lines agree to 1e-3.
+    CHECK_THAT(crawl, WithinRel(line, k == my2 ? 2e-3 : 1e-3));
   }
+  CHECK_THAT(find(it, "girder:deck.L2.30_My2").static_peak, WithinRel(-604.2e3, 5e-4));  // the README's table
 }

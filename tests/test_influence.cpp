@@ -55,10 +55,6 @@ Lines influence(const Deck& d) {
   return {compute_influence(d, map, recs)};
 }
 
-// Whether a load at s lies strictly inside element [x0, x0 + 0.5]: its end forces K u then
-// miss the fixed-end forces of the load between the nodes (docs/outputs.md).
-bool inside(double s, double x0) { return s > x0 + 1e-9 && s < x0 + 0.5 - 1e-9; }
-
 }  // namespace
 
 TEST_CASE("influence lines of a simply supported beam equal the closed forms") {
@@ -84,11 +80,12 @@ TEST_CASE("influence lines of a simply supported beam equal the closed forms") {
     CHECK_THAT(r.values[i][uz], WithinAbs(-b * (3 * L * L - 4 * b * b) / (48 * EI), 1e-12 * L * L * L / EI));
     // Reaction at the left support: 1 - a / L upwards.
     CHECK_THAT(r.values[i][R], WithinAbs(1 - a / L, 1e-12));
-    // Sagging moment at midspan b / 2 = -M2 of the element to its left (loads outside it).
-    if (!inside(a, 4.5)) CHECK_THAT(-r.values[i][M2], WithinAbs(b / 2, 1e-9));
-    // Shear just right of midspan (the force of the left part on the right, upwards):
-    // -a / L while the load is left of the cut, 1 - a / L once it is right of it.
-    if (!inside(a, 5.0)) CHECK_THAT(r.values[i][V1], WithinAbs(a <= 5 ? -a / L : 1 - a / L, 1e-9));
+    // Sagging moment at midspan b / 2 = -M2 of the element to its left, the load inside it too.
+    CHECK_THAT(-r.values[i][M2], WithinAbs(b / 2, 1e-9));
+    // Shear at end 1 of the element right of midspan (the force of the left part on it,
+    // upwards): -a / L while the load is left of the cut, 1 - a / L once it stands on the
+    // element or beyond. (At a = 5 m the load is on node 10, which the lane gives to either.)
+    if (a != 5) CHECK_THAT(r.values[i][V1], WithinAbs(a < 5 ? -a / L : 1 - a / L, 1e-9));
   }
   // Midspan rotation under 1 N at a = L/4. The downward deflection right of the load (x >= a) is
   // w(x) = a (L - x) (2 L x - x^2 - a^2) / (6 EI L); the rotation about y is -d(w up)/dx = dw/dx.
@@ -125,7 +122,7 @@ TEST_CASE("influence lines of a two-span continuous beam follow Mueller-Breslau"
     CHECK_THAT(r.values[i][RA], WithinAbs(ra, 1e-9));
     // Sagging moment over B: R_A L, less the load's moment when it is left of B.
     const double mb = ra * L - (s < L ? L - s : 0.0);
-    if (!inside(s, 9.5)) CHECK_THAT(-r.values[i][M2], WithinAbs(mb, 1e-8));
+    CHECK_THAT(-r.values[i][M2], WithinAbs(mb, 1e-8));
   }
   // The largest hogging moment over B is -L / (6 sqrt 3) = -0.962 N*m per N, at a = L / sqrt 3 =
   // 5.77 m, between two steps: the envelope finds it at the step a = 6 m (-0.96), or 14 m.

@@ -73,7 +73,7 @@ const RunSummary::Daf& daf(const std::vector<RunSummary::Daf>& dafs, const std::
 
 TEST_CASE("DAFs of a reaction and of element end forces: static crawl by closed form, dynamic peak by the kernel") {
   // The force crosses the right half of the beam only (lane from node 10, midspan, to 20), so
-  // it never stands inside e9, whose end forces K u are then the exact internal forces.
+  // every static peak is with it at midspan, at t = 0.
   const double F = 1e4, L = 10;
   const std::string analysis = "<transient dt=\"0.0005\" duration=\"0.3\"/>";
   const Deck d = vbi_deck(beam("<moving_force id=\"f\"><axle force=\"10000\"/></moving_force>\n"

@@ -105,7 +105,6 @@ const DynamicState& CoupledRun::vehicle_state(std::size_t v) const {
 }
 
 void CoupledRun::update_kinematics(double t) {
-  DeckPoint point;
   for (Contact& c : contacts_) {
     const VehiclePlacement& v = problem_.vehicles[c.vehicle];
     c.position = v.wheel_position(c.wheel, t);
@@ -114,9 +113,9 @@ void CoupledRun::update_kinematics(double t) {
     c.rate = v.wheel_rate(t);
     c.rate_change = v.wheel_rate_change(t);
     c.road_rate = road.slope(c.position) * c.rate;
-    v.wheel_lanes[c.wheel]->locate(c.position, point);
-    c.on_deck = point.on_deck();
-    deck_point_rows(map_, point, c);
+    v.wheel_lanes[c.wheel]->locate(c.position, c.point);
+    c.on_deck = c.point.on_deck();
+    deck_point_rows(map_, c.point, c);
     bridge_eqs_.to_local(c);
     c.obs = c.shape;
   }
@@ -457,6 +456,7 @@ void CoupledRun::add_contact_loads_now() {
         load_now_.free_eq.push_back(bridge_eqs_.full(c.eq[i])), load_now_.free_value.push_back(-c.shape[i] * c.force);
     for (std::size_t i = 0; i < c.fixed_index.size(); ++i)
       load_now_.fixed_index.push_back(c.fixed_index[i]), load_now_.fixed_value.push_back(-c.fixed_shape[i] * c.force);
+    add_deck_point_forces(c.point, c.force, load_now_.point_forces);
   }
 }
 

@@ -53,6 +53,7 @@ struct Contact : DeckPointRows {  // shape, slope, curvature: the deck point und
   double position = 0;     // along its lane, m
   double road = 0, road_rate = 0;  // elevation and its time derivative under the wheel
   bool on_deck = false;
+  DeckPoint point;  // the deck point under the wheel, for the members' end forces
   // P depends on the deck through obs . a_bridge (n plus the convective slope and curvature terms).
   std::vector<double> obs;
   double rate = 0;         // d position / dt, m/s

@@ -86,7 +86,7 @@ const char* plate_crossing = R"(<trestle version="1"><model>
 </model><analysis><transient dt="0.001" duration="0.5"/></analysis>
 <recorders>
   <node_history name="mid" node="@1.5,0,0" dofs="uz"/>
-  <element_forces name="forces" element="plate.L3.15"/>
+  <element_forces name="forces" element="plate.L3.17"/>
 </recorders></trestle>)";
 
 }  // namespace
@@ -109,7 +109,10 @@ TEST_CASE("a transient run's structure and deck surface files read back with the
   for (std::size_t k = 0; k < frames.size(); ++k) CHECK_THAT(frames[k].first, WithinAbs(0.1 + 0.025 * k, 1e-12));
 
   const std::size_t mid = d.model->node_index("@1.5,0,0");
-  const Element& member = d.model->element("plate.L3.15");
+  // The member from x = 1.6 to 1.7 m (members L3.1, L3.2, ... from x = 0): the force (at 5 t m)
+  // stands inside it in the frame at t = 0.325 s, where the cells add its fixed-end forces as
+  // the recorder does.
+  const Element& member = d.model->element("plate.L3.17");
   vtkIdType member_cell = 0;
   while (d.model->elements()[static_cast<std::size_t>(member_cell)].get() != &member) ++member_cell;
   const auto n_points = static_cast<vtkIdType>(d.model->n_nodes());

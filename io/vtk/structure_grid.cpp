@@ -13,6 +13,8 @@
 #include <algorithm>
 #include <map>
 
+#include "core/transient_loads.hpp"
+
 namespace trestle {
 
 namespace {
@@ -124,7 +126,8 @@ void StructureGrid::set_node_vectors(const std::string& name, const std::functio
   if (r) r->Modified();
 }
 
-void StructureGrid::set_end_forces(const std::function<double(int eq)>& displacement) {
+void StructureGrid::set_end_forces(const std::function<double(int eq)>& displacement,
+                                   const std::vector<ElementPointForce>* span_loads) {
   const auto n = static_cast<vtkIdType>(model_.elements().size());
   vtkDoubleArray* ends[2] = {vector_array(grid_->GetCellData(), "end_forces_1", n, 6),
                              vector_array(grid_->GetCellData(), "end_forces_2", n, 6)};
@@ -148,7 +151,10 @@ void StructureGrid::set_end_forces(const std::function<double(int eq)>& displace
     const auto& eqs = element_eqs_[e];
     Eigen::VectorXd u(static_cast<Eigen::Index>(eqs.size()));
     for (std::size_t i = 0; i < eqs.size(); ++i) u[static_cast<Eigen::Index>(i)] = eqs[i] >= 0 ? displacement(eqs[i]) : 0.0;
-    const Eigen::VectorXd f = end_force_maps_[e] * u;
+    Eigen::VectorXd f = end_force_maps_[e] * u;
+    if (span_loads)
+      for (const ElementPointForce& p : *span_loads)
+        if (p.element == &el) f += el.fixed_end_forces(p.xi, p.force);
     const int per_end = frame ? 6 : 3;
     for (int end = 0; end < 2; ++end)
       for (int k = 0; k < per_end; ++k)

@@ -18,6 +18,8 @@
 
 namespace trestle {
 
+struct ElementPointForce;
+
 class StructureGrid {
  public:
   StructureGrid(const Model& model, const DofMap& map);
@@ -26,8 +28,10 @@ class StructureGrid {
   // (fixed DOFs read zero): value(eq) -> double. Three components each, in global axes.
   void set_node_vectors(const std::string& name, const std::function<double(int eq)>& value, bool rotations);
   // Cell arrays end_forces_1 and end_forces_2 (N, Vy, Vz, T, My, Mz in the element's axes)
-  // for the beams (frame3d, beam2d: N, Vz, My); zero for other elements.
-  void set_end_forces(const std::function<double(int eq)>& displacement);
+  // for the beams (frame3d, beam2d: N, Vz, My); zero for other elements. The fixed-end forces
+  // of the point loads in `span_loads` join the beams they stand on.
+  void set_end_forces(const std::function<double(int eq)>& displacement,
+                      const std::vector<ElementPointForce>* span_loads = nullptr);
   // Copies the structure's point arrays to the deck surfaces (same nodes).
   void update_surfaces();
 

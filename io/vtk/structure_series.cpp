@@ -12,7 +12,7 @@ void StructureSeries::observe(const ResponseView& r) {
   grid_.set_node_vectors("displacement", [&](int eq) { return r.displacement(eq); }, true);
   grid_.set_node_vectors("velocity", [&](int eq) { return r.velocity(eq); }, true);
   grid_.set_node_vectors("acceleration", [&](int eq) { return r.acceleration(eq); }, true);
-  grid_.set_end_forces([&](int eq) { return r.displacement(eq); });
+  grid_.set_end_forces([&](int eq) { return r.displacement(eq); }, r.load ? &r.load->point_forces : nullptr);
   grid_.update_surfaces();
   structure_.write(grid_.structure(), r.t);
   for (std::size_t s = 0; s < surfaces_.size(); ++s) surfaces_[s].write(grid_.surfaces()[s].second, r.t);

@@ -162,7 +162,7 @@ Schema recorders_schema() {
   Schema s("recorders", "Histories written by trestle transient, one CSV file each, and a summary of their peaks.");
   s.children.push_back({"node_history", recorder_schema("node_history", "Displacement, velocity or acceleration of DOFs of a node.", true, false), 0, -1});
   s.children.push_back({"reaction_history", recorder_schema("reaction_history", "Support reactions (K u + C v + M a - f on fixed DOFs) of a node.", true, false), 0, -1});
-  s.children.push_back({"element_forces", recorder_schema("element_forces", "Elastic end forces of an element in its local axes (N, Vy, Vz, T, My, Mz at each end for frame3d).", false, true), 0, -1});
+  s.children.push_back({"element_forces", recorder_schema("element_forces", "End forces of an element in its local axes (N, Vy, Vz, T, My, Mz at each end for frame3d), the fixed-end forces of the loads standing on it included.", false, true), 0, -1});
   s.children.push_back({"paraview", paraview_schema(), 0, 1});
   return s;
 }

@@ -246,3 +246,36 @@ TEST_CASE("a moving mass's inertia stands on the member too: the kernel's <movin
     for (std::size_t k = 1; k < a[i].size(); ++k) worst = std::max(worst, std::abs(a[i][k] - b[i][k]));
   CHECK(worst <= 1e-9 * scale);
 }
+
+TEST_CASE("a load between two grillage lines: each line's member takes its share, by its own equilibrium") {
+  // The lane 0.05 m from line 3 (y = 0) towards line 4 (y = 0.2): 0.75 of the load on line 3,
+  // 0.25 on line 4 (linear across), none on line 2. A member's end forces (the forces its
+  // nodes apply to it) balance the loads standing on it: Vz1 + Vz2 = its share of the 1 N
+  // while the load is inside it (1.6 to 1.7 m), 0 elsewhere. K u alone always sums to 0.
+  const Deck d = vbi_deck(R"(<trestle version="1"><model>
+  <material id="steel" E="2.06e11" nu="0.3" density="7850"/>
+  <grillage id="plate" length="3.0" width="0.8" n_lines="5" n_div="30" thickness="0.012" material="steel">
+    <support x="0.1" type="pin"/><support x="2.9" type="roller"/></grillage>
+</model><analysis><influence><line id="u" step="0.01" grillage="plate" offset="0.05"/></influence></analysis>
+<recorders><element_forces name="l2" element="plate.L2.17"/><element_forces name="l3" element="plate.L3.17"/>
+  <element_forces name="l4" element="plate.L4.17"/></recorders></trestle>)");
+  const DofMap map(*d.model);
+  const auto recs = make_recorders(d, map, {});
+  const auto lines = compute_influence(d, map, recs);
+  REQUIRE(lines.size() == 1);
+  const InfluenceResult& r = lines[0];
+  int inside = 0;
+  for (const auto& [line, share] : {std::pair{"l2:plate.L2.17", 0.0}, std::pair{"l3:plate.L3.17", 0.75},
+                                     std::pair{"l4:plate.L4.17", 0.25}}) {
+    const auto V1 = channel(r, std::string(line) + "_Vz1"), V2 = channel(r, std::string(line) + "_Vz2");
+    for (std::size_t i = 0; i < r.positions.size(); ++i) {
+      const double s = r.positions[i];
+      const bool on = s > 1.6 + 1e-9 && s < 1.7 - 1e-9;
+      if (std::abs(s - 1.6) < 1e-9 || std::abs(s - 1.7) < 1e-9) continue;  // on a node: either member's
+      inside += on;
+      INFO(line << ", load at " << s << " m");
+      CHECK_THAT(r.values[i][V1] + r.values[i][V2], WithinAbs(on ? share : 0.0, 1e-9));
+    }
+  }
+  CHECK(inside == 3 * 9);
+}

@@ -201,6 +201,11 @@ TEST_CASE("trestle static with vehicles is guarded like the deck's own loads") {
   const DofMap map(*d.model);
   CHECK_THROWS_WITH(solve_static_with_vehicles(*d.model, map, *d.model->find_extension<VbiProblem>(), {0.0}),
                     Contains("the static displacement at node") && Contains("check E, A, I and the loads"));
+  // An influence line on the same beam: a unit load, the same guard.
+  std::string line = beam(1, "", "<influence><line id=\"u\" step=\"0.5\" from=\"0\" to=\"20\"/></influence>",
+                          "<node_history name=\"mid\" node=\"10\" dofs=\"uz\"/>");
+  line.replace(line.find("E=\"2e11\""), 8, "E=\"1e-300\"");
+  CHECK_THROWS_WITH(influence(vbi_deck(line)), Contains("the static displacement at node") && Contains("check E, A, I"));
 }
 
 TEST_CASE("trestle static refuses what it cannot honour, naming the place") {

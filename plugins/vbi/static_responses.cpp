@@ -4,6 +4,7 @@
 
 #include "core/assembly.hpp"
 #include "solvers/cholmod_factor.hpp"
+#include "solvers/response_guard.hpp"
 #include "solvers/static_solver.hpp"
 
 namespace trestle::vbi {
@@ -24,7 +25,7 @@ struct StaticResponses::Factor {
 };
 
 StaticResponses::StaticResponses(const Model& model, const DofMap& map)
-    : map_(map), factor_(std::make_unique<Factor>()), view_(std::make_unique<View>(u_)) {
+    : map_(map), bound_(divergence_bound(model)), factor_(std::make_unique<Factor>()), view_(std::make_unique<View>(u_)) {
   factor_stiffness(assemble(model, map, MatrixKind::stiffness), map, factor_->K);
   f_.setZero(static_cast<Eigen::Index>(map.n_free()));
 }
@@ -35,6 +36,9 @@ const ResponseView& StaticResponses::solve(const SparseLoad& load, double t) {
   f_.setZero(static_cast<Eigen::Index>(map_.n_free()));
   load.scatter(f_);
   factor_->K.solve(f_, u_);
+  // Influence lines and the DAF's crawl are static solutions too: guarded like trestle static's.
+  check_solution(u_, bound_, [this](Eigen::Index i) { return map_.describe(map_.free_dof(static_cast<std::size_t>(i))); },
+                 "the static displacement", "the stiffness is too small for the loads; check E, A, I and the loads, and their units");
   load_ = load;
   view_->step = ++count_;
   view_->t = t;

@@ -32,6 +32,7 @@ class StaticResponses {
  private:
   class View;
   const DofMap& map_;
+  double bound_;  // divergence_bound(model): a displacement beyond it is no structure's
   struct Factor;
   std::unique_ptr<Factor> factor_;
   Eigen::VectorXd f_, u_;

@@ -112,28 +112,20 @@ int run_vbi_command(const std::string& deck_path, const std::string& out_dir, co
   if (folder) reserve_for_final_writes(*folder, final_writes_bound(histories, settings.n_steps, settings.n_steps / plan.schedule.every + 2));
   auto write_results = [&](vbi::RunSummary s) {
     if (folder) folder->release_reserve();
-    std::string failure;
-    auto attempt = [&failure](auto&& write) {
-      try {
-        write();
-      } catch (const OutputError& e) {
-        if (failure.empty()) failure = e.what();
-        else std::fprintf(stderr, "trestle: warning: %s\n", e.what());
-      }
-    };
+    WriteAttempts attempt;
     if (structure_vtk) attempt([&] {
         std::vector<std::string> files = structure_vtk->finish();
         for (const std::string& f : vehicle_vtk->finish()) files.push_back(f);
         print_paraview(files, structure_vtk->frames(), plan);
       });
-    if (out_dir.empty()) return failure;
+    if (out_dir.empty()) return attempt.first_failure();
     for (const HistoryRecorder* h : histories) attempt([&] { std::cout << "  wrote " << h->write_csv(out_dir) << "\n"; });
     attempt([&] { std::cout << "  wrote " << vbi::write_events(out_dir, run) << "\n"; });
-    if (!failure.empty() && s.status == "complete") s.status = RunStatus::failed(failure).text;
+    if (!attempt.first_failure().empty() && s.status == "complete") s.status = RunStatus::failed(attempt.first_failure()).text;
     attempt([&] {
       for (const auto& f : vbi::write_summary(out_dir, s, run, histories)) std::cout << "  wrote " << f << "\n";
     });
-    return failure;
+    return attempt.first_failure();
   };
   auto keep_after = [&](const std::exception& e) {
     meter.finish();

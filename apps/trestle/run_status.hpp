@@ -1,8 +1,10 @@
 #pragma once
 // How a time-history run ended, for its summary, its last line on stderr and its exit status.
 
+#include <cstdio>
 #include <string>
 
+#include "core/errors.hpp"
 #include "io/run_folder.hpp"
 
 namespace trestle::app {
@@ -36,5 +38,24 @@ void reserve_for_final_writes(RunFolder& folder, double bytes);
 // For static and modal, whose results are all written: completes the marker of `folder` and
 // returns 0, or 128 + signal (with the stderr line) when a signal came while they ran.
 int finish_complete_run(RunFolder& folder);
+
+// Writes one result file after another: one that cannot be written (OutputError, a full disk)
+// does not stop the others. The first failure is kept to report; later ones are warnings.
+class WriteAttempts {
+ public:
+  template <class Write>
+  void operator()(Write&& write) {
+    try {
+      write();
+    } catch (const OutputError& e) {
+      if (first_.empty()) first_ = e.what();
+      else std::fprintf(stderr, "trestle: warning: %s\n", e.what());
+    }
+  }
+  const std::string& first_failure() const { return first_; }
+
+ private:
+  std::string first_;
+};
 
 }  // namespace trestle::app

@@ -83,22 +83,14 @@ std::string write_summary(const std::string& dir, const Deck& deck, const RunSta
 std::string write_results(const std::string& dir, const Deck& deck, const RunStatus& status,
                           const std::vector<std::unique_ptr<HistoryRecorder>>& recorders, StructureSeries* vtk,
                           const ParaviewPlan& plan) {
-  std::string failure;
-  auto attempt = [&failure](auto&& write) {
-    try {
-      write();
-    } catch (const OutputError& e) {
-      if (failure.empty()) failure = e.what();
-      else std::fprintf(stderr, "trestle: warning: %s\n", e.what());
-    }
-  };
+  WriteAttempts attempt;
   if (vtk) attempt([&] { print_paraview(vtk->finish(), vtk->frames(), plan); });
-  if (dir.empty()) return failure;
+  if (dir.empty()) return attempt.first_failure();
   for (const auto& r : recorders) attempt([&] { std::cout << "  wrote " << r->write_csv(dir) << "\n"; });
   attempt([&] { std::cout << "  wrote " << write_peaks_csv(dir, recorders) << "\n"; });
-  const RunStatus told = failure.empty() || !status.complete() ? status : RunStatus::failed(failure);
+  const RunStatus told = attempt.first_failure().empty() || !status.complete() ? status : RunStatus::failed(attempt.first_failure());
   attempt([&] { std::cout << "  wrote " << write_summary(dir, deck, told, recorders) << "\n"; });
-  return failure;
+  return attempt.first_failure();
 }
 
 }  // namespace

@@ -86,7 +86,11 @@ void run(int n_lines, int n_div) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  if (argc > 2 || (argc == 2 && std::strcmp(argv[1], "--quick") != 0)) {  // --help included
+    std::fprintf(stderr, "usage: bench_kernel [--quick]\n  --quick: without the 1e5-DOF size\n");
+    return 2;
+  }
+  const bool quick = argc == 2;
   std::printf("%8s %9s %9s %9s %9s %9s %9s %10s %9s\n", "DOFs", "nnz(K)", "gen s", "assem s", "factor s",
               "solve s", "modal s", "L MiB", "RSS MiB");
   run(5, 40);     // ~1.2e3 DOFs

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <numbers>
 #include <string>
@@ -22,9 +23,18 @@ using namespace trestle;
 
 int main(int argc, char** argv) {
   int n_elements = 50, jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--elements")) n_elements = std::atoi(argv[i + 1]);
-    if (!std::strcmp(argv[i], "--jobs")) jobs = std::atoi(argv[i + 1]);
+  // Each option takes a whole number (--elements at least 2, --jobs at least 1); anything else,
+  // --help included, gets the usage rather than a run with a value atoi made up.
+  for (int i = 1; i < argc; i += 2) {
+    const std::string option = argv[i];
+    int* target = option == "--elements" ? &n_elements : option == "--jobs" ? &jobs : nullptr;
+    char* end = nullptr;
+    const long value = i + 1 < argc ? std::strtol(argv[i + 1], &end, 10) : 0;
+    if (!target || i + 1 >= argc || *end != '\0' || value < (target == &n_elements ? 2 : 1) || value > 100000) {
+      std::fprintf(stderr, "usage: bench_rail [--elements N>=2] [--jobs J>=1]   (N = 50, J = the cores by default)\n");
+      return 2;
+    }
+    *target = static_cast<int>(value);
   }
   // 25 m, 15 t/m, f1 = 4 Hz (EI = m (2 L^2 f1 / pi)^2): a ballasted prestressed concrete span.
   const double L = 25, m = 15000, EI = m * std::pow(2 * L * L * 4.0 / std::numbers::pi, 2), E = 3.5e10;

@@ -22,38 +22,57 @@ namespace {
 
 constexpr int max_include_depth = 32;  // as the deck reader
 
-// The attributes its schema gives an element; anything else is an error at its own location.
-void check_attributes(pugi::xml_node n, const SourceText& src, const Schema& schema) {
-  for (pugi::xml_attribute a : n.attributes())
-    if (!schema.find(a.name())) {
-      std::string names;
-      for (const auto& p : schema.params) names += (names.empty() ? "" : ", ") + p.name;
-      throw InputError(src.attribute_location(n.offset_debug(), a.name()),
-                       "<" + std::string(n.name()) + "> has no attribute '" + a.name() + "' (it has " + names + ")");
+// The attributes of one element of the study, parsed against its schema (type, range,
+// default). An unknown attribute is an error at its own location, a missing (or, for a
+// required text, empty) required one at the element.
+class Attributes {
+ public:
+  Attributes(pugi::xml_node n, const SourceText& src, const Schema& schema) : tag_(n.name()), where_(src.location(n.offset_debug())) {
+    for (pugi::xml_attribute a : n.attributes())
+      if (!schema.find(a.name())) {
+        std::string names;
+        for (const auto& p : schema.params) names += (names.empty() ? "" : ", ") + p.name;
+        throw InputError(src.attribute_location(n.offset_debug(), a.name()),
+                         "<" + tag_ + "> has no attribute '" + a.name() + "' (it has " + names + ")");
+      }
+    for (pugi::xml_attribute a : n.attributes()) {
+      const std::string name = a.name();
+      const SourceLocation at = src.attribute_location(n.offset_debug(), name, values_.has(name) ? 2 : 1);
+      if (values_.has(name)) throw InputError(at, "attribute '" + name + "' is given twice");
+      const ParamSpec& spec = *schema.find(name);
+      if (spec.required && spec.type == ParamType::text && std::string_view(a.value()).empty()) need(name);
+      values_.set(name, {parse_param(spec, a.value(), at), at, true});
     }
-}
+    for (const ParamSpec& spec : schema.params) {
+      if (values_.has(spec.name)) continue;
+      if (spec.required) need(spec.name);
+      if (!spec.default_text.empty()) values_.set(spec.name, {parse_param(spec, spec.default_text, where_), where_, false});
+    }
+  }
 
-// An attribute parsed against the schema (its type and range), or its default; nullopt when
-// neither.
-std::optional<ParamValue> schema_value(pugi::xml_node n, const SourceText& src, const Schema& schema, const char* name) {
-  const ParamSpec* spec = schema.find(name);
-  if (!spec) throw std::logic_error(std::string("the study schema has no '") + name + "'");
-  const pugi::xml_attribute a = n.attribute(name);
-  if (a) return parse_param(*spec, a.value(), src.attribute_location(n.offset_debug(), name));
-  if (!spec->default_text.empty()) return parse_param(*spec, spec->default_text, src.location(n.offset_debug()));
-  return std::nullopt;
-}
+  const ParamValues& values() const { return values_; }
+  const SourceLocation& where() const { return where_; }
+  bool given(const std::string& name) const { return values_.given(name); }
+  // The attribute's location, or the element's when it is absent.
+  const SourceLocation& at(const std::string& name) const { return values_.has(name) ? values_.where(name) : where_; }
+  // A value that a rule across attributes requires (the schema cannot: it depends on another).
+  template <class V>
+  const V& required(const std::optional<V>& member, const std::string& name) const {
+    if (!member) need(name);
+    return *member;
+  }
+  [[noreturn]] void need(const std::string& name) const { throw InputError(where_, "<" + tag_ + "> needs " + name + "=\"...\""); }
 
-double real_value(pugi::xml_node n, const SourceText& src, const Schema& schema, const char* name) {
-  const auto v = schema_value(n, src, schema, name);
-  if (!v) throw InputError(src.location(n.offset_debug()), "<" + std::string(n.name()) + "> needs " + name + "=\"...\"");
-  return std::get<double>(*v);
-}
+ private:
+  std::string tag_;
+  SourceLocation where_;
+  ParamValues values_;
+};
 
-std::string required(pugi::xml_node n, const SourceText& src, const char* name) {
-  pugi::xml_attribute a = n.attribute(name);
-  if (!a || std::string_view(a.value()).empty())
-    throw InputError(src.location(n.offset_debug()), "<" + std::string(n.name()) + "> needs " + name + "=\"...\"");
+// An attribute of the deck, not of the study: the file of an <include> the expander inlines.
+std::string include_file(pugi::xml_node n, const SourceText& src) {
+  pugi::xml_attribute a = n.attribute("file");
+  if (!a || std::string_view(a.value()).empty()) throw InputError(src.location(n.offset_debug()), "<include> needs file=\"...\"");
   return a.value();
 }
 
@@ -62,20 +81,6 @@ std::vector<std::string> words(const std::string& text) {
   std::vector<std::string> out;
   for (std::string w; in >> w;) out.push_back(w);
   return out;
-}
-
-double number(pugi::xml_node n, const SourceText& src, const char* name) {
-  const std::string text = required(n, src, name);
-  std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || !std::isfinite(v))
-    throw InputError(src.attribute_location(n.offset_debug(), name), std::string(name) + " must be a number, not '" + text + "'");
-  return v;
 }
 
 // A number as a range bound: the whole word, finite.
@@ -105,11 +110,11 @@ void append_range(double first, double step, double last, const SourceLocation& 
 
 // values="a b c" (a word first:last or first:step:last of numbers is a range), or from/to/step:
 // the values of a parameter as they will be written.
-std::vector<std::string> parameter_values(pugi::xml_node n, const SourceText& src) {
-  if (n.attribute("values")) {
-    const SourceLocation where = src.attribute_location(n.offset_debug(), "values");
+std::vector<std::string> parameter_values(const StudyParameterInput& in, const Attributes& attributes) {
+  if (in.values) {
+    const SourceLocation& where = attributes.at("values");
     std::vector<std::string> out;
-    for (const std::string& w : words(n.attribute("values").value())) {
+    for (const std::string& w : words(*in.values)) {
       std::vector<std::optional<double>> parts;
       std::size_t begin = 0;
       for (std::size_t colon; (colon = w.find(':', begin)) != std::string::npos; begin = colon + 1)
@@ -125,16 +130,18 @@ std::vector<std::string> parameter_values(pugi::xml_node n, const SourceText& sr
     if (out.empty()) throw InputError(where, "values lists nothing");
     return out;
   }
-  const double from = number(n, src, "from"), to = number(n, src, "to"), step = number(n, src, "step");
+  const double from = attributes.required(in.from, "from"), to = attributes.required(in.to, "to"),
+               step = attributes.required(in.step, "step");
   std::vector<std::string> out;
-  append_range(from, step, to, src.attribute_location(n.offset_debug(), "step"), out);
+  append_range(from, step, to, attributes.at("step"), out);
   return out;
 }
 
 StudySet read_set(pugi::xml_node n, const SourceText& src, const Schema& schema) {
-  check_attributes(n, src, schema);
-  return {required(n, src, "element"), required(n, src, "attribute"), required(n, src, "value"),
-          src.attribute_location(n.offset_debug(), "value")};
+  const Attributes attributes(n, src, schema);
+  StudySet set = study_bindings().set.read(attributes.values());
+  set.where = attributes.at("value");
+  return set;
 }
 
 // Makes `file` attributes absolute and replaces every <include> by the fragment it names
@@ -162,7 +169,7 @@ class Expander {
         const SourceLocation where = src.location(c.offset_debug());
         if (depth >= max_include_depth) throw InputError(where, "includes nested more than 32 deep");
         const std::string file =
-            input_file_path(limits_, src.path(), required(c, src, "file"), src.attribute_location(c.offset_debug(), "file"));
+            input_file_path(limits_, src.path(), include_file(c, src), src.attribute_location(c.offset_debug(), "file"));
         std::error_code ec;
         const auto size = fs::file_size(file, ec);
         budget_.charge(ec ? 0.0 : static_cast<double>(size), where);
@@ -203,70 +210,66 @@ void apply(pugi::xml_document& doc, const StudySet& s) {
 
 namespace {
 
+// The attributes that belong to a distribution, with the kinds that take each; from, to and
+// step make a range of listed values, so no distribution takes them.
+const std::vector<std::pair<std::string, std::vector<Distribution::Kind>>>& distribution_attributes() {
+  using Kind = Distribution::Kind;
+  static const std::vector<std::pair<std::string, std::vector<Kind>>> owners{
+      {"min", {Kind::uniform}},      {"max", {Kind::uniform}},        {"mean", {Kind::normal}},
+      {"std", {Kind::normal}},       {"median", {Kind::lognormal}},   {"log_std", {Kind::lognormal}},
+      {"from", {}},                  {"to", {}},                      {"step", {}}};
+  return owners;
+}
+
 // The distribution of a drawn parameter, from its attributes; only those of its kind are allowed.
-Distribution read_distribution(pugi::xml_node n, const SourceText& src, const Schema& schema, const std::string& kind) {
-  static const std::vector<const char*> all{"min", "max", "mean", "std", "median", "log_std", "from", "to", "step"};
-  auto only = [&](std::initializer_list<const char*> allowed) {
-    for (const char* name : all) {
-      const bool ok = std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return std::string_view(a) == name; });
-      if (!ok && n.attribute(name))
-        throw InputError(src.attribute_location(n.offset_debug(), name),
-                         std::string(name) + " does not belong to distribution=\"" + kind + "\"");
-    }
-  };
+Distribution read_distribution(const StudyParameterInput& in, const Attributes& attributes, const std::string& word) {
+  using Kind = Distribution::Kind;
   Distribution d;
-  if (kind == "uniform") {
-    only({"min", "max"});
-    d.kind = Distribution::Kind::uniform;
-    d.a = real_value(n, src, schema, "min");
-    d.b = real_value(n, src, schema, "max");
-    if (!(d.b > d.a)) throw InputError(src.attribute_location(n.offset_debug(), "max"), "a uniform distribution needs max > min");
-  } else if (kind == "normal") {
-    only({"mean", "std"});
-    d.kind = Distribution::Kind::normal;
-    d.a = real_value(n, src, schema, "mean");
-    d.b = real_value(n, src, schema, "std");
-  } else if (kind == "lognormal") {
-    only({"median", "log_std"});
-    d.kind = Distribution::Kind::lognormal;
-    d.a = real_value(n, src, schema, "median");
-    d.b = real_value(n, src, schema, "log_std");
-  } else if (kind == "seed") {
-    only({});
-    d.kind = Distribution::Kind::seed;
-  } else {  // choice
-    only({});
-    d.kind = Distribution::Kind::choice;
+  d.kind = *in.distribution;
+  for (const auto& [name, kinds] : distribution_attributes())
+    if (attributes.given(name) && std::find(kinds.begin(), kinds.end(), d.kind) == kinds.end())
+      throw InputError(attributes.at(name), name + " does not belong to distribution=\"" + word + "\"");
+  switch (d.kind) {
+    case Kind::uniform:
+      d.a = attributes.required(in.min, "min");
+      d.b = attributes.required(in.max, "max");
+      if (!(d.b > d.a)) throw InputError(attributes.at("max"), "a uniform distribution needs max > min");
+      break;
+    case Kind::normal:
+      d.a = attributes.required(in.mean, "mean");
+      d.b = attributes.required(in.std_dev, "std");
+      break;
+    case Kind::lognormal:
+      d.a = attributes.required(in.median, "median");
+      d.b = attributes.required(in.log_std, "log_std");
+      break;
+    case Kind::choice:
+    case Kind::seed: break;
   }
   return d;
 }
 
 StudyParameter read_parameter(pugi::xml_node n, const SourceText& src, const Schema& schema) {
-  check_attributes(n, src, schema);
-  StudyParameter p;
-  p.name = required(n, src, "name");
-  p.unit = n.attribute("unit").value();
-  p.where = src.location(n.offset_debug());
-  const auto kind = schema_value(n, src, schema, "distribution");
-  const std::string distribution = kind ? std::get<std::string>(*kind) : "";
-  p.values_where = src.attribute_location(n.offset_debug(), kind ? "distribution" : n.attribute("values") ? "values" : "from");
-  if (kind) p.distribution = read_distribution(n, src, schema, distribution);
+  const Attributes attributes(n, src, schema);
+  const StudyParameterInput in = study_bindings().parameter.read(attributes.values());
+  StudyParameter p = in.parameter;
+  p.where = attributes.where();
+  const std::string distribution = in.distribution ? attributes.values().text("distribution") : "";
+  p.values_where = attributes.at(in.distribution ? "distribution" : in.values ? "values" : "from");
+  if (in.distribution) p.distribution = read_distribution(in, attributes, distribution);
   else
-    for (const char* name : {"min", "max", "mean", "std", "median", "log_std"})
-      if (n.attribute(name))
-        throw InputError(src.attribute_location(n.offset_debug(), name), std::string(name) + " needs distribution=\"...\"");
+    for (const auto& [name, kinds] : distribution_attributes())
+      if (!kinds.empty() && attributes.given(name)) throw InputError(attributes.at(name), name + " needs distribution=\"...\"");
   const bool has_options = static_cast<bool>(n.child("option"));
-  if (n.attribute("element") || n.attribute("attribute")) {
+  if (attributes.given("element") || attributes.given("attribute")) {
     if (has_options) throw InputError(p.where, "parameter '" + p.name + "' has element/attribute and <option> children: use one");
-    const std::string element = required(n, src, "element"), attribute = required(n, src, "attribute");
+    if (p.element.empty()) attributes.need("element");
+    if (p.attribute.empty()) attributes.need("attribute");
     if (p.drawn_number()) {
-      if (n.attribute("values")) throw InputError(src.attribute_location(n.offset_debug(), "values"),
-                                                  "values does not belong to distribution=\"" + distribution + "\"");
-      p.element = element;
-      p.attribute = attribute;
+      if (in.values) throw InputError(attributes.at("values"), "values does not belong to distribution=\"" + distribution + "\"");
     } else {
-      p.values = parameter_values(n, src);
-      for (const auto& v : p.values) p.sets.push_back({{element, attribute, v, p.values_where}});
+      p.values = parameter_values(in, attributes);
+      for (const auto& v : p.values) p.sets.push_back({{p.element, p.attribute, v, p.values_where}});
     }
   } else {  // named options, each a group of sets
     if (p.drawn_number())
@@ -276,8 +279,7 @@ StudyParameter read_parameter(pugi::xml_node n, const SourceText& src, const Sch
       if (c.type() != pugi::node_element) continue;
       if (std::string_view(c.name()) != "option")
         throw InputError(src.location(c.offset_debug()), "<parameter> has no child <" + std::string(c.name()) + ">; expected <option>");
-      check_attributes(c, src, option);
-      p.values.push_back(required(c, src, "value"));
+      p.values.push_back(study_bindings().option.read(Attributes(c, src, option).values()).value);
       std::vector<StudySet> sets;
       for (pugi::xml_node x : c.children()) {
         if (x.type() != pugi::node_element) continue;
@@ -295,32 +297,20 @@ StudyParameter read_parameter(pugi::xml_node n, const SourceText& src, const Sch
 }
 
 StudyResult read_result(pugi::xml_node n, const SourceText& src, const Schema& schema) {
-  check_attributes(n, src, schema);
-  StudyResult r;
-  r.name = required(n, src, "name");
-  r.unit = n.attribute("unit").value();
-  r.history = required(n, src, "history");
-  r.channel = n.attribute("channel").value();
-  r.where = src.location(n.offset_debug());
-  const std::string peak = std::get<std::string>(*schema_value(n, src, schema, "peak"));
-  r.peak = peak == "max" ? StudyResult::Peak::max : peak == "min" ? StudyResult::Peak::min
-         : peak == "daf" ? StudyResult::Peak::daf : StudyResult::Peak::abs;
-  const std::string window = std::get<std::string>(*schema_value(n, src, schema, "window"));
-  r.window = window == "run" ? StudyResult::Window::run : window == "on_bridge" ? StudyResult::Window::on_bridge
-           : StudyResult::Window::deck;
-  const auto location = [&](const char* name) { return src.attribute_location(n.offset_debug(), name); };
-  if (n.attribute("from") || n.attribute("to")) {
-    if (n.attribute("window")) throw InputError(location("window"), "a result has window=\"...\" or from/to, not both");
+  const Attributes attributes(n, src, schema);
+  StudyResult r = study_bindings().result.read(attributes.values());
+  r.where = attributes.where();
+  if (attributes.given("from") || attributes.given("to")) {
+    if (attributes.given("window")) throw InputError(attributes.at("window"), "a result has window=\"...\" or from/to, not both");
     r.window = StudyResult::Window::times;
-    r.t0 = real_value(n, src, schema, "from");
-    r.t1 = real_value(n, src, schema, "to");
-    if (!(r.t1 >= r.t0)) throw InputError(location("to"), "a time window needs to >= from");
+    for (const char* bound : {"from", "to"})
+      if (!attributes.given(bound)) attributes.need(bound);
+    if (!(r.t1 >= r.t0)) throw InputError(attributes.at("to"), "a time window needs to >= from");
   }
-  if (n.attribute("at")) {
+  if (r.at)
     for (const char* other : {"peak", "window", "from", "to"})
-      if (n.attribute(other)) throw InputError(location(other), std::string("at=\"...\" takes the value at a time: ") + other + " does not apply");
-    r.at = real_value(n, src, schema, "at");
-  }
+      if (attributes.given(other))
+        throw InputError(attributes.at(other), std::string("at=\"...\" takes the value at a time: ") + other + " does not apply");
   return r;
 }
 
@@ -354,22 +344,13 @@ StudySpec read_study(const std::string& path, const InputLimits& limits) {
   if (std::string_view(root.name()) != "study")
     throw InputError(src.location(root.offset_debug()), "a study file's root element is <study>, not <" + std::string(root.name()) + ">");
   const Schema& schema = study_schema();
-  check_attributes(root, src, schema);
-  if (std::string_view(root.attribute("version").value()) != "1")
-    throw InputError(src.attribute_location(root.offset_debug(), "version"), "this Trestle reads study files of version=\"1\"");
-  StudySpec s;
+  const Attributes attributes(root, src, schema);
+  const StudyInput in = study_bindings().study.read(attributes.values());
+  StudySpec s = in.spec;
   s.path = path;
-  s.name = required(root, src, "name");
   if (s.name.find_first_of("/\\") != std::string::npos)
-    throw InputError(src.attribute_location(root.offset_debug(), "name"), "a study name becomes a file name: no slashes");
-  s.title = root.attribute("title").value();
-  s.deck = fs::path(input_file_path(limits, fs::absolute(path).string(), required(root, src, "deck"),
-                                    src.attribute_location(root.offset_debug(), "deck")))
-               .lexically_normal()
-               .string();
-  s.seed = static_cast<std::uint64_t>(std::get<long>(*schema_value(root, src, schema, "seed")));
-  s.samples = static_cast<std::size_t>(std::get<long>(*schema_value(root, src, schema, "samples")));
-  s.latin = std::get<std::string>(*schema_value(root, src, schema, "sampling")) == "latin";
+    throw InputError(attributes.at("name"), "a study name becomes a file name: no slashes");
+  s.deck = fs::path(input_file_path(limits, fs::absolute(path).string(), s.deck, attributes.at("deck"))).lexically_normal().string();
 
   std::set<std::string> names;
   for (pugi::xml_node n : root.children()) {
@@ -388,8 +369,8 @@ StudySpec read_study(const std::string& path, const InputLimits& limits) {
     }
   }
   if (s.parameters.empty()) throw InputError(src.location(root.offset_debug()), "the study varies no <parameter>");
-  if (const std::string group = root.attribute("group_by").value(); !group.empty()) {
-    const auto where = src.attribute_location(root.offset_debug(), "group_by");
+  if (const std::string& group = in.group_by; !group.empty()) {
+    const SourceLocation& where = attributes.at("group_by");
     const auto it = std::find_if(s.parameters.begin(), s.parameters.end(), [&](const auto& p) { return p.name == group; });
     if (it == s.parameters.end()) throw InputError(where, "group_by names no <parameter> of the study: '" + group + "'");
     if (it->drawn_number())
@@ -400,7 +381,7 @@ StudySpec read_study(const std::string& path, const InputLimits& limits) {
   if (s.results.empty()) throw InputError(src.location(root.offset_debug()), "the study tabulates no <result>");
   const bool drawn = std::any_of(s.parameters.begin(), s.parameters.end(), [](const auto& p) { return p.drawn(); });
   if (s.samples > 1 && !drawn)
-    throw InputError(src.attribute_location(root.offset_debug(), "samples"), "samples repeats identical cases: no <parameter> has a distribution");
+    throw InputError(attributes.at("samples"), "samples repeats identical cases: no <parameter> has a distribution");
   // Multiplied in doubles so that a huge grid cannot wrap around.
   double n_cases = static_cast<double>(s.samples);
   for (const auto& p : s.parameters)

@@ -40,7 +40,7 @@ struct StudyParameter {
   // A drawn parameter: a number from `distribution` set on element/attribute, or (choice) one
   // of the values. Not drawn: the values enter the grid.
   std::optional<Distribution> distribution;
-  std::string element, attribute;  // of a drawn number
+  std::string element, attribute;  // what varies (a drawn number is set here; listed values are in `sets`)
   SourceLocation where;            // the <parameter>
   SourceLocation values_where;     // the attribute that gives its values (values, distribution, ...)
   bool drawn() const { return distribution.has_value(); }

@@ -210,6 +210,27 @@ TEST_CASE("a bad study file gets a file:line:column error pointing into the stud
     const std::string f = study_file("bad_attr", "", "  <parameter name=\"v\" element=\"//vehicle\" attribute=\"speed\" valuez=\"1\"/>\n");
     CHECK_THAT(error_at([&] { read_study(f); }, f, 2, column_of(f, 2, "valuez")), Contains("no attribute 'valuez'"));
   }
+  SECTION("a word that is not one of a choice's, at the attribute, naming the words it takes") {
+    const std::string f = study_file("bad_kind", " samples=\"3\"", "  <parameter name=\"v\" element=\"//vehicle\" attribute=\"speed\" distribution=\"gaussian\" mean=\"1\" std=\"1\"/>\n");
+    CHECK_THAT(error_at([&] { read_study(f); }, f, 2, column_of(f, 2, "distribution=")),
+               Contains("one of: uniform, normal, lognormal, choice, seed") && Contains("'gaussian'"));
+    const std::string g = study_file("bad_sampling", " sampling=\"lhs\"", "  <parameter name=\"v\" element=\"//vehicle\" attribute=\"speed\" values=\"1\"/>\n");
+    CHECK_THAT(error_at([&] { read_study(g); }, g, 1, column_of(g, 1, "sampling=")), Contains("one of: random, latin"));
+    const fs::path dir = fs::temp_directory_path() / "trestle_test_study_sampling";
+    const std::string h = (dir / "bad_peak.xml").string();
+    std::ofstream(h) << "<study version=\"1\" name=\"bad_peak\" deck=\"" << lab << "\">\n"
+                     << "  <parameter name=\"v\" element=\"//vehicle\" attribute=\"speed\" values=\"1\"/>\n"
+                     << "  <result name=\"d\" history=\"midspan\" window=\"run\" peak=\"mean\"/>\n</study>\n";
+    CHECK_THAT(error_at([&] { read_study(h); }, h, 3, column_of(h, 3, "peak=")), Contains("one of: abs, max, min, daf"));
+  }
+  SECTION("an attribute given twice, at the second; a required one empty, at the element") {
+    const std::string f = study_file("twice", "", "  <parameter name=\"v\" element=\"//vehicle\" attribute=\"speed\" values=\"1\" values=\"2\"/>\n");
+    CHECK_THAT(error_at([&] { read_study(f); }, f, 2, column_of(f, 2, "values=\"2")), Contains("given twice"));
+    const std::string g = study_file("empty_name", "", "  <parameter name=\"\" element=\"//vehicle\" attribute=\"speed\" values=\"1\"/>\n");
+    CHECK_THAT(error_at([&] { read_study(g); }, g, 2, 4), Contains("<parameter> needs name="));
+    const std::string h = study_file("no_step", "", "  <parameter name=\"v\" element=\"//vehicle\" attribute=\"speed\" from=\"1\" to=\"2\"/>\n");
+    CHECK_THAT(error_at([&] { read_study(h); }, h, 2, 4), Contains("<parameter> needs step="));
+  }
   SECTION("a distribution without its parameters, or with another's") {
     const std::string f = study_file("bad_normal", " samples=\"3\"", "  <parameter name=\"v\" element=\"//vehicle\" attribute=\"speed\" distribution=\"normal\" mean=\"1\"/>\n");
     CHECK_THAT(error_at([&] { read_study(f); }, f, 2, 4), Contains("needs std"));  // at the element's name

@@ -7,6 +7,7 @@
 
 #include "io/atomic_file.hpp"
 #include "io/csv_writer.hpp"
+#include "io/study_schema.hpp"
 
 namespace trestle::app {
 
@@ -177,7 +178,7 @@ void write_json(const std::string& path, const StudySpec& study, const std::vect
   j << "{\n  \"study\": " << json_string(study.name) << ",\n  \"title\": " << json_string(study.title)
     << ",\n  \"file\": " << json_string(study.path) << ",\n  \"deck\": " << json_string(study.deck)
     << ",\n  \"seed\": " << json_string(std::to_string(study.seed)) << ",\n  \"samples\": " << study.samples
-    << ",\n  \"sampling\": " << json_string(study.latin ? "latin" : "random")
+    << ",\n  \"sampling\": " << json_string(study_sampling_choices().name(study.latin))
     << ",\n  \"statistics_rule\": " << json_string(percentile_rule) << ",\n  \"columns\": [";
   for (std::size_t i = 0; i < columns.size(); ++i)
     j << (i ? ",\n" : "\n") << "    {\"name\": " << json_string(columns[i].name) << ", \"unit\": " << json_string(columns[i].unit)

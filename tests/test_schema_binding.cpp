@@ -253,6 +253,10 @@ TEST_CASE("<road> kinds: each takes its own attributes, with the defaults of its
   CHECK_THROWS_WITH(roads("<road id=\"r\" type=\"gravel\"/>"), Contains("roads.xml:5:14") && Contains("one of: smooth, iso8608, csv, fra"));
   const Deck d = roads("<road id=\"s\" type=\"smooth\"/>");
   CHECK(d.model->find_extension<vbi::VbiProblem>()->roads.at("s")->smooth);
+  // A csv road's file and its errors at file= (columns 1-based: file= begins at 25); a second road of an id at id=.
+  CHECK_THROWS_WITH(roads("<road id=\"r\" type=\"csv\" file=\"no_such_profile.csv\"/>"), Contains("roads.xml:5:25") && Contains("cannot open"));
+  CHECK_THROWS_WITH(roads("<road id=\"s\" type=\"smooth\"/><road id=\"s\" type=\"smooth\"/>"),
+                    Contains("roads.xml:5:35") && Contains("duplicate road id 's'"));
 }
 
 TEST_CASE("<time_function> kinds: each takes its own attributes and gives its formula") {

@@ -78,19 +78,33 @@ RoadType iso8608() {
           }};
 }
 
+struct CsvInput {
+  std::string file;
+  double contact_length = 0;
+};
+
 RoadType csv(const std::string& tracks_reason) {
-  FieldBinding<TwoTrackProfile> b("csv", "A measured profile, from a file.");
-  b.declare(ParamSpec::text("file", "Path of the profile, relative to this file: columns x_m,r_m (both wheel tracks) or "
-                                    "x_m,left_m,right_m; x as for every road (from the lane's start), interpolated linearly, "
-                                    "and held at its first and last elevations beyond its ends."));
-  b.declare(ParamSpec::real("contact_length", "m", "Tyre-patch smoothing: the profile averaged over this length (0: none).")
-                .defaults_to("0").non_negative());
-  auto s = std::make_shared<Schema>(b.schema());
+  auto b = std::make_shared<FieldBinding<CsvInput>>("csv", "A measured profile, from a file.");
+  b->text("file", &CsvInput::file,
+          "Path of the profile, relative to this file: columns x_m,r_m (both wheel tracks) or x_m,left_m,right_m; x as for "
+          "every road (from the lane's start), interpolated linearly, and held at its first and last elevations beyond its "
+          "ends.");
+  b->real("contact_length", &CsvInput::contact_length, "m", "Tyre-patch smoothing: the profile averaged over this length (0: none).")
+      .defaults_to("0").non_negative();
+  auto s = std::make_shared<Schema>(b->schema());
   s->refusals.push_back({"tracks", tracks_reason});
-  return {s, [](const ItemInput& in, const Model& model) {
-            const auto& p = in.params;
-            const std::string path = input_file_path(input_limits(model), in.where.file, p.text("file"), p.where("file"));
-            return read_profile_csv(path, p.real("contact_length"));
+  return {s, [b](const ItemInput& in, const Model& model) {
+            const CsvInput r = b->read(in.params);
+            // A bad file is reported at file=: the binding gives the value, the values where it was written.
+            const SourceLocation& where = in.params.where("file");
+            const std::string path = input_file_path(input_limits(model), in.where.file, r.file, where);
+            try {
+              return read_profile_csv(path, r.contact_length);
+            } catch (const InputError&) {
+              throw;
+            } catch (const std::exception& e) {
+              throw InputError(where, e.what());
+            }
           }};
 }
 
@@ -123,6 +137,14 @@ RoadType rail(const char* name, RailSpectrum spectrum, const char* doc) {
           }};
 }
 
+struct RoadInput {
+  std::string id;
+};
+
+// The variant attribute: declared here, its words the kinds' names (Schema::add_variant), and
+// read to pick the kind's builder, so its name is this constant.
+constexpr const char* kind_attribute = "type";
+
 }  // namespace
 
 void register_roads(Registries& registries, const std::string& origin) {
@@ -134,17 +156,19 @@ void register_roads(Registries& registries, const std::string& origin) {
       rail("german_low", RailSpectrum::german_low, "The German rail spectrum of low interference (docs/validation/railway.md)."),
       rail("german_high", RailSpectrum::german_high, "The German rail spectrum of high interference (docs/validation/railway.md)."),
   };
-  Schema s("road", "A road surface profile for vehicles (attribute road= of <vehicle>): smooth, ISO 8608 random, measured, or a "
+  FieldBinding<RoadInput> b("road", "A road surface profile for vehicles (attribute road= of <vehicle>): smooth, ISO 8608 random, measured, or a "
                    "rail profile; type= picks the kind, whose attributes follow. Its x is the distance along the lane from the "
                    "lane's start (from, or the grillage's x origin), for either direction: negative on the approach before the "
                    "start, past the lane's length beyond its end.");
-  s.add(ParamSpec::text("id", "Name of the road."));
-  s.add(ParamSpec::choice("type", {}, "The kind of profile (below)."));
-  s.variant_attribute = "type";
+  b.text("id", &RoadInput::id, "Name of the road.");
+  b.declare(ParamSpec::choice(kind_attribute, {}, "The kind of profile (below)."));
+  Schema s = b.schema();
+  s.variant_attribute = kind_attribute;
   for (const RoadType& t : types) s.add_variant(t.schema);
-  auto build = [types](const ItemInput& in, Model& model) {
+  auto build = [types, b](const ItemInput& in, Model& model) {
     const auto& p = in.params;
-    const std::string& type = p.text("type");
+    const RoadInput r = b.read(p);
+    const std::string& type = p.text(kind_attribute);
     std::shared_ptr<TwoTrackProfile> road;
     for (const RoadType& t : types) {
       if (t.schema->name != type) continue;
@@ -152,12 +176,12 @@ void register_roads(Registries& registries, const std::string& origin) {
         road = std::make_shared<TwoTrackProfile>(t.build(in, model));
       } catch (const InputError&) {
         throw;
-      } catch (const std::exception& e) {  // a bad profile file or option from the roughness module
-        throw InputError(p.has("file") ? p.where("file") : in.where, e.what());
+      } catch (const std::exception& e) {  // a bad option from the roughness module (a csv road reports its file itself)
+        throw InputError(in.where, e.what());
       }
     }
-    if (!model.extension<VbiProblem>().roads.emplace(p.text("id"), road).second)
-      throw InputError(p.where("id"), "duplicate road id '" + p.text("id") + "'");
+    if (!model.extension<VbiProblem>().roads.emplace(r.id, road).second)
+      throw InputError(p.where("id"), "duplicate road id '" + r.id + "'");
   };
   registries.model_items.add("road", {s, build}, origin);
 }

@@ -229,6 +229,11 @@ void build_vehicle(const ItemInput& in, Model& model) {
   prob.vehicles.push_back(std::move(v));
 }
 
+// Declared in the binding and read by build_vbi with its checks (two times T1 > T0, and only with
+// peaks="window"): PeakWindow keeps the times as t0, t1, which no list binds to, so the name is
+// this constant.
+constexpr const char* peak_window = "peak_window";
+
 const FieldBinding<VbiProblem>& vbi_binding() {
   static const auto b = [] {
     using C = CouplingSettings;
@@ -255,7 +260,7 @@ const FieldBinding<VbiProblem>& vbi_binding() {
              "Where peaks and DAFs are taken: the whole run; the steps while some wheel is on the bridge; or "
              "peak_window. The DAF's static crawl covers the same times.")
         .defaults_to("run");
-    w.declare(ParamSpec::real_list("peak_window", "s", "peaks=\"window\": the times T0 T1.").optional());  // read with its checks
+    w.declare(ParamSpec::real_list(peak_window, "s", "peaks=\"window\": the times T0 T1.").optional());
     FieldBinding<VbiProblem> v("vbi", "Vehicle-bridge coupling (trestle run). Time step, duration and integrator come from <transient>; bridge damping from <rayleigh>.");
     v.include(c, [](VbiProblem& p) -> C& { return p.coupling; });
     v.include(w, [](VbiProblem& p) -> W& { return p.peaks; });
@@ -276,15 +281,15 @@ void build_vbi(const ItemInput& in, Model& model) {
   c.create_scheme = schemes->get(c.method, p.where("coupling")).create;
   PeakWindow& w = prob.peaks;
   w.where = p.where("peaks");
-  if ((w.kind == PeakWindow::Kind::window) != p.has("peak_window"))
-    throw InputError(p.has("peak_window") ? p.where("peak_window") : p.where("peaks"),
-                     "peak_window T0 T1 goes with peaks=\"window\", and only with it");
-  if (p.has("peak_window")) {
-    const auto& t = p.reals("peak_window");
+  if ((w.kind == PeakWindow::Kind::window) != p.has(peak_window))
+    throw InputError(p.has(peak_window) ? p.where(peak_window) : w.where,
+                     std::string(peak_window) + " T0 T1 goes with peaks=\"window\", and only with it");
+  if (p.has(peak_window)) {
+    const auto& t = p.reals(peak_window);
     if (t.size() != 2 || !(t[1] > t[0]))
-      throw InputError(p.where("peak_window"), "peak_window needs two times T0 T1 with T1 > T0");
+      throw InputError(p.where(peak_window), std::string(peak_window) + " needs two times T0 T1 with T1 > T0");
     w.t0 = t[0], w.t1 = t[1];
-    w.where = p.where("peak_window");
+    w.where = p.where(peak_window);
   }
 }
 

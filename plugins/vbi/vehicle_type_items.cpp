@@ -253,7 +253,7 @@ void build_tractor_semitrailer(const ItemInput& in, Model& model) {
     throw InputError(p.where("trailer_x"), "trailer_x = " + metres(t.x) + " must lie behind hitch_x = " + metres(t.hitch_x) +
                                                " (the trailer hangs on its hitch)");
   for (const ItemInput* a : in.children_named("axle"))
-    if (a->params.text("body") == "trailer" && !(a->params.real("x") < t.hitch_x))
+    if (const AxleInput axle = axle_on_trailer_binding().read(a->params); axle.wheel.body == 1 && !(axle.wheel.x < t.hitch_x))
       throw InputError(a->params.where("x"), "a trailer axle must lie behind hitch_x = " + metres(t.hitch_x));
   add_axles(in, v);
   add_vehicle_type(in, model, std::move(v));
@@ -269,20 +269,28 @@ FieldBinding<WheelSpec> point_axle_binding(bool force) {
   return b;
 }
 
-Schema point_vehicle_schema(ContactKind kind) {
+FieldBinding<VehicleSpec> point_vehicle_binding(ContactKind kind) {
   const bool force = kind == ContactKind::force;
-  Schema s(force ? "moving_force" : "moving_mass", force ? "Vehicle type: constant forces at fixed spacing (no DOFs, never leaves the deck)."
-                                                         : "Vehicle type: masses that follow the deck (rigid contact, no tyre).");
-  s.add(ParamSpec::text("id", id_doc()));
-  s.children.push_back({"axle", std::make_shared<Schema>(point_axle_binding(force).schema()), 1, -1});
+  FieldBinding<VehicleSpec> b(force ? "moving_force" : "moving_mass",
+                              force ? "Vehicle type: constant forces at fixed spacing (no DOFs, never leaves the deck)."
+                                    : "Vehicle type: masses that follow the deck (rigid contact, no tyre).");
+  b.text("id", &VehicleSpec::id, id_doc());
+  return b;
+}
+
+Schema point_vehicle_schema(ContactKind kind) {
+  Schema s = point_vehicle_binding(kind).schema();
+  s.children.push_back({"axle", std::make_shared<Schema>(point_axle_binding(kind == ContactKind::force).schema()), 1, -1});
   return s;
 }
 
 void build_point_vehicle(const ItemInput& in, Model& model, ContactKind kind) {
   static const FieldBinding<WheelSpec> force = point_axle_binding(true), mass = point_axle_binding(false);
-  VehicleSpec v;
-  v.id = in.params.text("id");
-  v.template_name = kind == ContactKind::force ? "moving_force" : "moving_mass";
+  static const FieldBinding<VehicleSpec> force_body = point_vehicle_binding(ContactKind::force),
+                                          mass_body = point_vehicle_binding(ContactKind::rigid);
+  const FieldBinding<VehicleSpec>& body = kind == ContactKind::force ? force_body : mass_body;
+  VehicleSpec v = body.read(in.params);
+  v.template_name = body.schema().name;
   v.contact = kind;
   for (const ItemInput* a : in.children_named("axle"))
     v.wheels.push_back((kind == ContactKind::force ? force : mass).read(a->params));

@@ -8,6 +8,7 @@
 #include <pugixml.hpp>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/input_limits.hpp"
 #include "io/atomic_file.hpp"
@@ -27,7 +28,8 @@ constexpr int max_include_depth = 32;  // as the deck reader
 // required text, empty) required one at the element.
 class Attributes {
  public:
-  Attributes(pugi::xml_node n, const SourceText& src, const Schema& schema) : tag_(n.name()), where_(src.location(n.offset_debug())) {
+  Attributes(pugi::xml_node n, const SourceText& src, const Schema& schema)
+      : schema_(&schema), tag_(n.name()), where_(src.location(n.offset_debug())) {
     for (pugi::xml_attribute a : n.attributes())
       if (!schema.find(a.name())) {
         std::string names;
@@ -52,18 +54,28 @@ class Attributes {
 
   const ParamValues& values() const { return values_; }
   const SourceLocation& where() const { return where_; }
-  bool given(const std::string& name) const { return values_.given(name); }
+  // The rules across attributes name them again, for presence and place: a name the schema does
+  // not declare is a programming error, not an attribute that is never given.
+  bool given(const std::string& name) const { return values_.given(declared(name)); }
   // The attribute's location, or the element's when it is absent.
-  const SourceLocation& at(const std::string& name) const { return values_.has(name) ? values_.where(name) : where_; }
+  const SourceLocation& at(const std::string& name) const { return values_.has(declared(name)) ? values_.where(name) : where_; }
   // A value that a rule across attributes requires (the schema cannot: it depends on another).
   template <class V>
   const V& required(const std::optional<V>& member, const std::string& name) const {
     if (!member) need(name);
     return *member;
   }
-  [[noreturn]] void need(const std::string& name) const { throw InputError(where_, "<" + tag_ + "> needs " + name + "=\"...\""); }
+  [[noreturn]] void need(const std::string& name) const {
+    throw InputError(where_, "<" + tag_ + "> needs " + declared(name) + "=\"...\"");
+  }
 
  private:
+  const std::string& declared(const std::string& name) const {
+    if (!schema_->find(name)) throw std::logic_error("<" + tag_ + "> has no attribute '" + name + "' in its schema");
+    return name;
+  }
+
+  const Schema* schema_;
   std::string tag_;
   SourceLocation where_;
   ParamValues values_;

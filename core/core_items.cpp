@@ -34,13 +34,16 @@ void build_node(const ItemInput& in, Model& model) {
   model.add_node({n.id, {n.x, n.y, n.z}, in.where});
 }
 
-// nu or G is read by hand: one of them gives G.
+// Poisson's ratio is no member of Material: build_material turns it into G (nu or G, one of
+// them), so it is declared and read under this one name.
+constexpr const char* nu_attribute = "nu";
+
 const FieldBinding<Material>& material_binding() {
   static const auto b = [] {
     FieldBinding<Material> m("material", "A linear-elastic isotropic material. Give nu or G (not both).");
     m.text("id", &Material::id, "Unique name of the material.");
     m.real("E", &Material::E, "Pa", "Young's modulus.").positive();
-    m.declare(ParamSpec::real("nu", "1", "Poisson's ratio; G = E / (2 (1 + nu)).").optional().at_least(-0.999).below(0.5));
+    m.declare(ParamSpec::real(nu_attribute, "1", "Poisson's ratio; G = E / (2 (1 + nu)).").optional().at_least(-0.999).below(0.5));
     m.real("G", &Material::G, "Pa", "Shear modulus.").optional().positive();
     m.real("density", &Material::density, "kg/m^3", "Mass density.").non_negative();
     return m;
@@ -50,13 +53,15 @@ const FieldBinding<Material>& material_binding() {
 
 void build_material(const ItemInput& in, Model& model) {
   const auto& p = in.params;
-  Material m = material_binding().read(p);
+  const auto& b = material_binding();
+  Material m = b.read(p);
   m.where = in.where;
-  if (p.has("nu") && p.has("G"))
-    throw InputError(p.where("G"), "material '" + m.id + "': give nu or G, not both");
-  if (p.has("nu"))
-    m.G = m.E / (2.0 * (1.0 + p.real("nu")));
-  else if (!p.has("G"))
+  const bool has_G = b.has(p, &Material::G);
+  if (p.has(nu_attribute) && has_G)
+    throw InputError(b.where(p, &Material::G), "material '" + m.id + "': give nu or G, not both");
+  if (p.has(nu_attribute))
+    m.G = m.E / (2.0 * (1.0 + p.real(nu_attribute)));
+  else if (!has_G)
     throw InputError(in.where, "material '" + m.id + "': missing attribute 'nu' or 'G' (one is needed)");
   model.add_material(std::move(m));
 }

@@ -9,8 +9,10 @@
 // the integrator that steps with them is solvers/time_integrator.hpp.
 
 #include <functional>
+#include <utility>
 
 #include "core/parameter.hpp"
+#include "core/schema_binding.hpp"
 
 namespace trestle {
 
@@ -42,5 +44,18 @@ struct IntegratorPreset {
   Schema schema;
   std::function<IntegratorParameters(const ParamValues&)> parameters;
 };
+
+// A preset whose attributes are bound to the members of Args (each named once, in the
+// binding, whose name is the preset's), and the parameters those values stand for:
+//   FieldBinding<Theta> b("collocation", "...");
+//   b.real("theta", &Theta::theta, "1", "...").at_least(0).at_most(1);
+//   r.integrators.add("collocation", bound_preset(b, [](const Theta& t) { return ...; }));
+template <class Args, class Make>
+IntegratorPreset bound_preset(FieldBinding<Args> attributes, Make make) {
+  Schema schema = attributes.schema();
+  return {std::move(schema), [attributes = std::move(attributes), make = std::move(make)](const ParamValues& p) {
+            return make(attributes.read(p));
+          }};
+}
 
 }  // namespace trestle

@@ -71,20 +71,35 @@ const std::vector<TimeFunctionKind>& time_function_kinds() {
   return kinds;
 }
 
+struct TimeFunctionInput {
+  std::string id;
+};
+
+const FieldBinding<TimeFunctionInput>& time_function_binding() {
+  static const auto b = [] {
+    FieldBinding<TimeFunctionInput> f("time_function", "A function of time that scales nodal loads (attribute function= of "
+                                                       "nodal_load); type= picks the kind, whose attributes follow.");
+    f.text("id", &TimeFunctionInput::id, "Unique name.");
+    return f;
+  }();
+  return b;
+}
+
+// type= selects the variant (the kind): its choices are the kinds' names, added with them, and
+// the builder reads it under the schema's variant_attribute, its one name.
 Schema time_function_schema() {
-  Schema s("time_function", "A function of time that scales nodal loads (attribute function= of nodal_load); type= picks "
-                            "the kind, whose attributes follow.");
-  s.add(ParamSpec::text("id", "Unique name."));
-  s.add(ParamSpec::choice("type", {}, "The kind of function (below)."));
+  Schema s = time_function_binding().schema();
   s.variant_attribute = "type";
+  s.add(ParamSpec::choice(s.variant_attribute, {}, "The kind of function (below)."));
   for (const TimeFunctionKind& k : time_function_kinds()) s.add_variant(k.schema);
   return s;
 }
 
 void build_time_function(const ItemInput& in, Model& model) {
-  const auto& p = in.params;
+  static const std::string kind = time_function_schema().variant_attribute;  // a copy: the schema is a temporary
+  const std::string& type = in.params.text(kind);
   for (const TimeFunctionKind& k : time_function_kinds())
-    if (k.schema->name == p.text("type")) model.add_time_function(p.text("id"), k.make(p), in.where);
+    if (k.schema->name == type) model.add_time_function(time_function_binding().read(in.params).id, k.make(in.params), in.where);
 }
 
 const FieldBinding<Axle>& axle_binding() {

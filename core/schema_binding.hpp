@@ -8,14 +8,18 @@
 // gives the Schema (validation, the deck reference) and the reader that fills the struct
 // from the validated ParamValues. A choice maps each word to a value in one table, and the
 // schema's choice list comes from it. An optional parameter without a default leaves its
-// member as it was (or a std::optional member empty) when absent.
+// member as it was (or a std::optional member empty) when absent. A builder that checks a
+// value across members finds the attribute by member too, without naming it again:
+//   throw InputError(b.where(p, &Settings::end), "end must not come before start");
 
 #include <functional>
 #include <initializer_list>
 #include <optional>
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <typeindex>
 #include <utility>
 #include <vector>
 
@@ -126,6 +130,7 @@ class FieldBinding {
   template <class M>
   Param choice(std::string name, M T::*member, ChoiceTable<binding_detail::unwrapped_t<M>> table, std::string doc) {
     Param p = add(ParamSpec::choice(name, table.names(), std::move(doc)));
+    remember(name, member);
     readers_.push_back([name, member, table = std::move(table)](const ParamValues& v, T& out) {
       if (v.has(name)) out.*member = table.value(v.text(name));
     });
@@ -147,6 +152,29 @@ class FieldBinding {
   Schema& schema() { return schema_; }
   const Schema& schema() const { return schema_; }
 
+  // The name of the parameter bound to `member` (of T itself, not of an included binding).
+  template <class M>
+  const std::string& name_of(M T::*member) const {
+    for (const Member& m : members_)
+      if (m.offset == offset_of(member) && m.type == std::type_index(typeid(M))) return m.name;
+    throw std::logic_error("a member bound to no parameter");
+  }
+  // Where the parameter bound to `member` was given (or its element, for a default).
+  template <class M>
+  SourceLocation where(const ParamValues& values, M T::*member) const {
+    return values.where(name_of(member));
+  }
+  // Whether the parameter bound to `member` has a value (given, or by default).
+  template <class M>
+  bool has(const ParamValues& values, M T::*member) const {
+    return values.has(name_of(member));
+  }
+  // Whether the deck gave the parameter bound to `member` (a default does not count).
+  template <class M>
+  bool given(const ParamValues& values, M T::*member) const {
+    return values.given(name_of(member));
+  }
+
   void fill(const ParamValues& values, T& out) const {
     for (const auto& r : readers_) r(values, out);
   }
@@ -165,6 +193,7 @@ class FieldBinding {
   Param bind(ParamSpec spec, M T::*member) {
     const std::string name = spec.name;
     Param p = add(std::move(spec));
+    remember(name, member);
     readers_.push_back([name, member](const ParamValues& v, T& out) {
       if (v.has(name)) binding_detail::store(out.*member, value<V>(v, name));
     });
@@ -182,8 +211,26 @@ class FieldBinding {
     else return v.dofs(name);
   }
 
+  // A member is told apart by its offset in T and its type (a member pointer cannot be
+  // stored whatever its type, nor compared with one of another type).
+  struct Member {
+    std::string name;
+    std::ptrdiff_t offset;
+    std::type_index type;
+  };
+  template <class M>
+  static std::ptrdiff_t offset_of(M T::*member) {
+    static const T probe{};
+    return reinterpret_cast<const char*>(&(probe.*member)) - reinterpret_cast<const char*>(&probe);
+  }
+  template <class M>
+  void remember(const std::string& name, M T::*member) {
+    members_.push_back({name, offset_of(member), std::type_index(typeid(M))});
+  }
+
   Schema schema_;
   std::vector<std::function<void(const ParamValues&, T&)>> readers_;
+  std::vector<Member> members_;
 };
 
 }  // namespace trestle

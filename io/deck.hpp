@@ -2,12 +2,14 @@
 // A deck after reading: the model, analysis settings and reference values to compare with.
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/input_limits.hpp"
 #include "core/model.hpp"
 #include "core/registries.hpp"
+#include "core/schema_binding.hpp"
 #include "solvers/modal_solver.hpp"
 #include "solvers/transient.hpp"
 
@@ -44,6 +46,8 @@ struct TransientDeckSettings {
   bool given = false;
   double dt = 0;
   long n_steps = 0;
+  std::optional<double> duration;  // as written: n_steps = round(duration / dt), or
+  std::optional<long> steps;       // as written (n_steps=)
   std::string integrator = "newmark";         // a registered preset (io/integrator_attributes.hpp)
   IntegratorParameters integrator_parameters;  // its parameters
   TransientMethod method = TransientMethod::direct;
@@ -52,9 +56,10 @@ struct TransientDeckSettings {
   InitialCondition::Kind initial = InitialCondition::Kind::rest;
   std::string initial_case;      // static: this load case only
   struct NodeValue {
-    std::size_t node;
-    Dof dof;
-    double value;
+    std::size_t node = 0;
+    std::string node_ref;  // as written
+    Dof dof = Dof::uz;
+    double value = 0;
   };
   std::vector<NodeValue> initial_displacement, initial_velocity;
   SourceLocation where;
@@ -71,12 +76,20 @@ struct RayleighDeckSettings {
   SourceLocation where;
 };
 
+// A built-in recorder of <recorders> (its tag), and what a node_history records; the words
+// the deck writes for them are in recorder_types() and recorded_quantities().
+enum class RecorderType { node_history, reaction_history, element_forces };
+enum class RecordedQuantity { displacement, velocity, acceleration };
+const ChoiceTable<RecorderType>& recorder_types();
+const ChoiceTable<RecordedQuantity>& recorded_quantities();
+
 struct RecorderSpec {
-  std::string type;  // node_history, reaction_history, element_forces
+  RecorderType type = RecorderType::node_history;
   std::string name;
   std::size_t node = 0;
+  std::string node_ref;  // as written
   std::vector<Dof> dofs;
-  std::string quantity = "displacement";  // displacement, velocity, acceleration
+  RecordedQuantity quantity = RecordedQuantity::displacement;
   std::string element;
   int every = 1;
   SourceLocation where;

@@ -28,10 +28,26 @@ Schema references_schema();
 Schema recorders_schema(const Registries* registries);
 Schema plugin_schema();
 
+// The root's version is checked when a file is opened (XmlReader::open), before its elements
+// are validated and for fragments too; its one name is this.
+constexpr const char* version_attribute = "version";
+
+struct RootInput {
+  std::string title;
+};
+
+const FieldBinding<RootInput>& root_binding() {
+  static const auto b = [] {
+    FieldBinding<RootInput> r("trestle", "The root element of a deck.");
+    r.declare(ParamSpec::integer(version_attribute, "Deck format version; this build reads 1.").at_least(1));
+    r.text("title", &RootInput::title, "A title printed with the results.").optional();
+    return r;
+  }();
+  return b;
+}
+
 Schema root_schema(const Registries* registries) {
-  Schema s("trestle", "The root element of a deck.");
-  s.add(ParamSpec::integer("version", "Deck format version; this build reads 1.").at_least(1));
-  s.add(ParamSpec::text("title", "A title printed with the results.").optional());
+  Schema s = root_binding().schema();
   s.children.push_back({"plugin", std::make_shared<Schema>(plugin_schema()), 0, -1});
   s.children.push_back({"model", std::make_shared<Schema>(model_schema()), 1, 1});
   s.children.push_back({"analysis", std::make_shared<Schema>(analysis_schema(registries)), 0, 1});
@@ -40,26 +56,53 @@ Schema root_schema(const Registries* registries) {
   return s;
 }
 
+struct ModelInput {
+  int dimension = 3;
+};
+
+const FieldBinding<ModelInput>& model_binding() {
+  static const auto b = [] {
+    FieldBinding<ModelInput> m("model", "The structure: nodes, materials, sections, elements, supports, loads, generators.");
+    m.integer("dimension", &ModelInput::dimension, "3: six DOFs a node; 2: the x-z plane with ux, uz, ry.").defaults_to("3").at_least(2).at_most(3);
+    return m;
+  }();
+  return b;
+}
+
 Schema model_schema() {
-  Schema s("model", "The structure: nodes, materials, sections, elements, supports, loads, generators.");
-  s.add(ParamSpec::integer("dimension", "3: six DOFs a node; 2: the x-z plane with ux, uz, ry.").defaults_to("3").at_least(2).at_most(3));
+  Schema s = model_binding().schema();
   s.registry_children = true;
   return s;
 }
 
-Schema plugin_schema() {
-  Schema s("plugin", "Loads a plugin: a shared library built against this Trestle that adds elements, model items or analysis "
-                     "items (docs/extending.md). Plugins are loaded before the rest of the deck is read, in the deck itself "
-                     "(not in an included fragment); the trestle program's --plugin option does the same.");
-  s.add(ParamSpec::text("file", "Path of the shared library, relative to the deck."));
-  return s;
+// <plugin> and <include>: a file, relative to the file that names it.
+struct FileInput {
+  std::string file;
+};
+
+const FieldBinding<FileInput>& plugin_binding() {
+  static const auto b = [] {
+    FieldBinding<FileInput> f("plugin", "Loads a plugin: a shared library built against this Trestle that adds elements, model items or analysis "
+                                        "items (docs/extending.md). Plugins are loaded before the rest of the deck is read, in the deck itself "
+                                        "(not in an included fragment); the trestle program's --plugin option does the same.");
+    f.text("file", &FileInput::file, "Path of the shared library, relative to the deck.");
+    return f;
+  }();
+  return b;
 }
 
-Schema include_schema() {
-  Schema s("include", "Inserts the children of another file's <fragment version=\"1\"> root here. The path is relative to the including file.");
-  s.add(ParamSpec::text("file", "Path of the file to include."));
-  return s;
+Schema plugin_schema() { return plugin_binding().schema(); }
+
+const FieldBinding<FileInput>& include_binding() {
+  static const auto b = [] {
+    FieldBinding<FileInput> f("include", "Inserts the children of another file's <fragment version=\"1\"> root here. The path is relative to the including file.");
+    f.text("file", &FileInput::file, "Path of the file to include.");
+    return f;
+  }();
+  return b;
 }
+
+Schema include_schema() { return include_binding().schema(); }
 
 const FieldBinding<ModalSettings>& modal_binding() {
   static const auto b = [] {
@@ -81,10 +124,10 @@ const ChoiceTable<Dof>& dof_choices() {
 
 using NodeValue = TransientDeckSettings::NodeValue;
 
-// The node is read by hand: its reference resolves against the model.
+// The node as written; read_node_values resolves it against the model.
 FieldBinding<NodeValue> node_value_binding(const char* name, const char* unit, const char* doc) {
   FieldBinding<NodeValue> b(name, doc);
-  b.declare(ParamSpec::reference("node", ParamType::node_ref, "The node."));
+  b.reference("node", &NodeValue::node_ref, ParamType::node_ref, "The node.");
   b.choice("dof", &NodeValue::dof, dof_choices(), "The DOF.");
   b.real("value", &NodeValue::value, unit, "The value (per second for rotations: rad, rad/s).");
   return b;
@@ -99,13 +142,14 @@ const FieldBinding<NodeValue>& initial_velocity_binding() {
   return b;
 }
 
-// duration and n_steps are read by hand (one of them, checked against the step limit).
+// read_transient turns duration or n_steps (one of them) into the number of steps, checked
+// against the step limit.
 FieldBinding<TransientDeckSettings> transient_binding(const Registries* registries) {
   using T = TransientDeckSettings;
   FieldBinding<T> b("transient", "Settings of the transient analysis (trestle transient). Give duration or n_steps.");
   b.real("dt", &T::dt, "s", "Time step (constant).").positive();
-  b.declare(ParamSpec::real("duration", "s", "Simulated time; n_steps = round(duration / dt).").optional().positive());
-  b.declare(ParamSpec::integer("n_steps", "Number of steps.").optional().at_least(1));
+  b.real("duration", &T::duration, "s", "Simulated time; n_steps = round(duration / dt).").optional().positive();
+  b.integer("n_steps", &T::steps, "Number of steps.").optional().at_least(1);
   if (registries) add_integrator_attributes(b.schema(), *registries);  // read by read_integrator
   b.choice("method", &T::method, {{"direct", TransientMethod::direct}, {"modal", TransientMethod::modal}}, "direct: the full system; modal: superposition of n_modes modes. In trestle run it is the bridge's method: the vehicles stay in physical coordinates, and the static correction reaches the wheel contacts.").defaults_to("direct");
   b.integer("n_modes", &T::n_modes, "Modal method: number of modes. In trestle run, deflections, moments and reactions need the modes to a few times the first bending frequency (highway example: 20 modes, to 20 Hz, peaks within 0.3 %); shears and wheel forces at a sudden event (a wheel onto a free deck end) need many more. Check by doubling n_modes (docs/performance.md, modal bridge).").defaults_to("20").at_least(1).at_most(10000);
@@ -162,29 +206,46 @@ Schema analysis_schema(const Registries* registries) {
   return s;
 }
 
-// The node is read by hand (it resolves against the model).
-FieldBinding<RecorderSpec> recorder_binding(const char* name, const char* doc, bool node, bool element) {
-  FieldBinding<RecorderSpec> b(name, doc);
+}  // namespace
+
+const ChoiceTable<RecorderType>& recorder_types() {
+  static const ChoiceTable<RecorderType> t{{"node_history", RecorderType::node_history},
+                                           {"reaction_history", RecorderType::reaction_history},
+                                           {"element_forces", RecorderType::element_forces}};
+  return t;
+}
+
+const ChoiceTable<RecordedQuantity>& recorded_quantities() {
+  static const ChoiceTable<RecordedQuantity> t{{"displacement", RecordedQuantity::displacement},
+                                               {"velocity", RecordedQuantity::velocity},
+                                               {"acceleration", RecordedQuantity::acceleration}};
+  return t;
+}
+
+namespace {
+
+// The node as written; read_recorders resolves it against the model.
+FieldBinding<RecorderSpec> recorder_binding(RecorderType type, const char* doc) {
+  FieldBinding<RecorderSpec> b(recorder_types().name(type), doc);
   b.text("name", &RecorderSpec::name, "Name of the recorder: its CSV file is NAME.csv.");
-  if (node) {
-    b.declare(ParamSpec::reference("node", ParamType::node_ref, "The node."));
+  if (type != RecorderType::element_forces) {
+    b.reference("node", &RecorderSpec::node_ref, ParamType::node_ref, "The node.");
     b.dof_list("dofs", &RecorderSpec::dofs, "The DOFs to record.");
+  } else {
+    b.text("element", &RecorderSpec::element, "The element id.");
   }
-  if (element) b.text("element", &RecorderSpec::element, "The element id.");
-  if (node && !element && std::string_view(name) == "node_history")
-    b.choice("quantity", &RecorderSpec::quantity,
-             {{"displacement", "displacement"}, {"velocity", "velocity"}, {"acceleration", "acceleration"}}, "What to record.")
-        .defaults_to("displacement");
+  if (type == RecorderType::node_history)
+    b.choice("quantity", &RecorderSpec::quantity, recorded_quantities(), "What to record.").defaults_to("displacement");
   b.integer("every", &RecorderSpec::every, "Record every k-th step (peaks use every step).").defaults_to("1").at_least(1).at_most(1e9);
   return b;
 }
 
-// The built-in recorders, by tag.
+// The built-in recorders, in the order of recorder_types().
 const std::vector<FieldBinding<RecorderSpec>>& recorder_bindings() {
   static const std::vector<FieldBinding<RecorderSpec>> b = {
-      recorder_binding("node_history", "Displacement, velocity or acceleration of DOFs of a node.", true, false),
-      recorder_binding("reaction_history", "Support reactions (K u + C v + M a - f on fixed DOFs) of a node.", true, false),
-      recorder_binding("element_forces", "End forces of an element in its local axes (N, Vy, Vz, T, My, Mz at each end for frame3d), the fixed-end forces of the loads standing on it included.", false, true)};
+      recorder_binding(RecorderType::node_history, "Displacement, velocity or acceleration of DOFs of a node."),
+      recorder_binding(RecorderType::reaction_history, "Support reactions (K u + C v + M a - f on fixed DOFs) of a node."),
+      recorder_binding(RecorderType::element_forces, "End forces of an element in its local axes (N, Vy, Vz, T, My, Mz at each end for frame3d), the fixed-end forces of the loads standing on it included.")};
   return b;
 }
 
@@ -273,13 +334,13 @@ class XmlReader {
     if (std::string_view(root.name()) != expected_root)
       throw InputError(loc(root, src), "the root element must be <" + std::string(expected_root) + ">, not <" +
                                            root.name() + ">");
-    const pugi::xml_attribute version = root.attribute("version");
+    const pugi::xml_attribute version = root.attribute(version_attribute);
     if (!version)
       throw InputError(loc(root, src), "<" + std::string(expected_root) +
                                            "> needs a version attribute; this build reads version=\"" +
                                            std::to_string(deck_format_version) + "\"");
     if (std::string_view(version.value()) != std::to_string(deck_format_version))
-      throw InputError(src.attribute_location(root.offset_debug(), "version"),
+      throw InputError(src.attribute_location(root.offset_debug(), version_attribute),
                        "unsupported deck version '" + std::string(version.value()) + "'; this build reads version " +
                            std::to_string(deck_format_version));
     source_of_[root.internal_object()] = &src;
@@ -345,7 +406,7 @@ class XmlReader {
       }
       if (c.type() != pugi::node_element) continue;
       const std::string_view tag = c.name();
-      if (tag == "include") {
+      if (tag == include_binding().schema().name) {
         include(c, src, resolve, valid_names, out);
         continue;
       }
@@ -363,22 +424,24 @@ class XmlReader {
   // validated, so that the deck can use their classes. They extend a copy of the registries:
   // one deck's plugins do not leak into the next deck read with the same registries.
   void load_plugins(pugi::xml_node root) {
-    static const Schema schema = plugin_schema();
+    const auto& binding = plugin_binding();
     const SourceText& src = source_of(root);
-    for (pugi::xml_node c : root.children("plugin")) {
-      const ItemInput in = item(c, src, schema);
+    for (pugi::xml_node c : root.children(binding.schema().name.c_str())) {
+      const ItemInput in = item(c, src, binding.schema());
+      const FileInput plugin = binding.read(in.params);
+      const SourceLocation where = binding.where(in.params, &FileInput::file);
       if (!limits_.file_root.empty())
-        throw InputError(in.params.where("file"), "this deck may not load plugins (it is read with a file root, " +
+        throw InputError(where, "this deck may not load plugins (it is read with a file root, " +
                                                       limits_.file_root + ")");
       if (!extended_) {
         extended_ = std::make_unique<Registries>(*registries_);
         registries_ = extended_.get();
       }
-      const fs::path file = fs::path(src.path()).parent_path() / in.params.text("file");
+      const fs::path file = fs::path(src.path()).parent_path() / plugin.file;
       try {
         load_plugin(file.string(), *extended_);
       } catch (const InputError& e) {
-        throw InputError(in.params.where("file"), e.message());
+        throw InputError(where, e.message());
       }
     }
   }
@@ -386,23 +449,25 @@ class XmlReader {
  private:
   void include(pugi::xml_node c, const SourceText& src, const ChildResolver& resolve,
                const std::function<std::string()>& valid_names, std::vector<ItemInput>& out) {
-    static const Schema schema = include_schema();
-    const ItemInput inc = item(c, src, schema);
+    const auto& binding = include_binding();
+    const ItemInput inc = item(c, src, binding.schema());
+    const std::string& file = binding.read(inc.params).file;
+    const SourceLocation file_where = binding.where(inc.params, &FileInput::file);
     std::error_code ec;
     if (active_.empty()) active_.push_back(fs::weakly_canonical(src.path(), ec).string());  // the deck itself
     // A file included again from the same file is resolved, read and parsed once: the bound
     // on includes then costs little more than the expansions themselves.
-    const auto [it, first] = included_.try_emplace({src.path(), inc.params.text("file")});
+    const auto [it, first] = included_.try_emplace({src.path(), file});
     Included& f = it->second;
     if (first) {
       try {
-        f.file = input_file_path(limits_, src.path(), inc.params.text("file"), inc.params.where("file"));
+        f.file = input_file_path(limits_, src.path(), file, file_where);
       } catch (const InputError& e) {
         included_.erase(it);
         throw InputError(e.where(), "cannot include: " + e.message());
       }
       f.key = fs::weakly_canonical(f.file, ec).string();
-      if (ec) throw InputError(inc.params.where("file"), "cannot include '" + f.file + "': " + ec.message());
+      if (ec) throw InputError(file_where, "cannot include '" + f.file + "': " + ec.message());
       const auto size = fs::file_size(f.file, ec);  // a file that cannot be read is reported by load()
       f.bytes = ec ? 0.0 : static_cast<double>(size);
     }
@@ -410,7 +475,7 @@ class XmlReader {
     if (std::find(active_.begin(), active_.end(), key) != active_.end()) {
       std::string chain;
       for (const auto& a : active_) chain += fs::path(a).filename().string() + " -> ";
-      throw InputError(inc.params.where("file"), "include cycle: " + chain + fs::path(key).filename().string());
+      throw InputError(file_where, "include cycle: " + chain + fs::path(key).filename().string());
     }
     if (active_.size() >= 32) throw InputError(inc.where, "includes nested more than 32 deep");
     budget_.charge(f.bytes, inc.where);
@@ -419,7 +484,7 @@ class XmlReader {
       try {
         text = std::make_unique<SourceText>(SourceText::load(f.file));
       } catch (const InputError& e) {
-        throw InputError(inc.params.where("file"), "cannot include '" + f.file + "': " + e.message());
+        throw InputError(file_where, "cannot include '" + f.file + "': " + e.message());
       }
       f.root = open(std::move(text), "fragment");
     }
@@ -508,14 +573,17 @@ void build_model(const std::vector<ItemInput>& items, const Registries& r, Model
 void read_references(const ItemInput& refs, Deck& deck) {
   for (const ItemInput& c : refs.children) {
     const auto& p = c.params;
-    if (c.tag == "displacement") {
-      DisplacementReference d = displacement_ref_binding().read(p);
-      d.node = deck.model->node_index(d.node_ref, p.where("node"));
-      if (!deck.model->has_dof(d.dof)) throw InputError(p.where("dof"), "the model has no DOF " + p.text("dof"));
+    if (const auto& b = displacement_ref_binding(); c.tag == b.schema().name) {
+      DisplacementReference d = b.read(p);
+      d.node = deck.model->node_index(d.node_ref, b.where(p, &DisplacementReference::node_ref));
+      if (!deck.model->has_dof(d.dof))
+        throw InputError(b.where(p, &DisplacementReference::dof), "the model has no DOF " + std::string(dof_name(d.dof)));
       deck.displacement_refs.push_back(d);
     } else {
-      if (p.has("mode") == p.has("direction")) throw InputError(c.where, "<frequency> needs either mode or direction");
-      deck.frequency_refs.push_back(frequency_ref_binding().read(p));
+      const auto& f = frequency_ref_binding();
+      if (f.has(p, &FrequencyReference::mode) == f.has(p, &FrequencyReference::direction))
+        throw InputError(c.where, "<frequency> needs either mode or direction");
+      deck.frequency_refs.push_back(f.read(p));
     }
   }
 }
@@ -524,72 +592,79 @@ void read_node_values(const ItemInput& t, const FieldBinding<NodeValue>& binding
   for (const ItemInput* c : t.children_named(binding.schema().name)) {
     const auto& p = c->params;
     NodeValue v = binding.read(p);
-    if (!model.has_dof(v.dof)) throw InputError(p.where("dof"), "the model has no DOF " + p.text("dof"));
-    v.node = model.node_index(p.text("node"), p.where("node"));
+    if (!model.has_dof(v.dof)) throw InputError(binding.where(p, &NodeValue::dof), "the model has no DOF " + std::string(dof_name(v.dof)));
+    v.node = model.node_index(v.node_ref, binding.where(p, &NodeValue::node_ref));
     out.push_back(v);
   }
 }
 
 void read_transient(const ItemInput& t, const Registries& registries, Deck& deck, const InputLimits& limits) {
+  using T = TransientDeckSettings;
   const auto& p = t.params;
   auto& s = deck.transient;
-  transient_binding(&registries).fill(p, s);
+  const FieldBinding<T> b = transient_binding(&registries);
+  b.fill(p, s);
   s.given = true;
   s.where = t.where;
-  if (p.has("duration") == p.has("n_steps")) throw InputError(t.where, "<transient> needs duration or n_steps (one of them)");
-  s.steps_where = p.where(p.has("n_steps") ? "n_steps" : "duration");
-  const double steps = p.has("n_steps") ? static_cast<double>(p.integer("n_steps")) : std::round(p.real("duration") / s.dt);
-  if (steps < 1) throw InputError(p.where("duration"), "duration is shorter than one time step");
+  if (s.duration.has_value() == s.steps.has_value()) throw InputError(t.where, "<transient> needs duration or n_steps (one of them)");
+  s.steps_where = s.steps ? b.where(p, &T::steps) : b.where(p, &T::duration);
+  const double steps = s.steps ? static_cast<double>(*s.steps) : std::round(*s.duration / s.dt);
+  if (steps < 1) throw InputError(s.steps_where, "duration is shorter than one time step");
   if (!(steps <= limits.max_steps)) {  // also catches duration / dt overflowing to infinity
     char text[256];
     std::snprintf(text, sizeof text, "%s asks for %.3g steps (at least %s of history at 8 bytes a step); the limit is %.3g steps",
-                  p.has("n_steps") ? "n_steps" : "duration/dt", steps, describe_bytes(8 * steps).c_str(), limits.max_steps);
-    throw InputError(p.where(p.has("n_steps") ? "n_steps" : "duration"), text);
+                  s.steps ? "n_steps" : "duration/dt", steps, describe_bytes(8 * steps).c_str(), limits.max_steps);
+    throw InputError(s.steps_where, text);
   }
   s.n_steps = static_cast<long>(steps);
-  s.integrator = p.text("integrator");
-  s.integrator_parameters = read_integrator(t, registries);
-  if (p.has("initial_case")) {
+  IntegratorChoice integrator = read_integrator(t, registries);
+  s.integrator = std::move(integrator.preset);
+  s.integrator_parameters = integrator.parameters;
+  if (b.has(p, &T::initial_case)) {
     if (s.initial != InitialCondition::Kind::static_equilibrium)
-      throw InputError(p.where("initial_case"), "initial_case needs initial=\"static\"");
+      throw InputError(b.where(p, &T::initial_case), "initial_case needs initial=\"static\"");
     bool found = false;
     for (const auto& l : deck.model->loads()) found = found || l.load_case == s.initial_case;
-    if (!found) throw InputError(p.where("initial_case"), "no nodal_load has case '" + s.initial_case + "'");
+    if (!found) throw InputError(b.where(p, &T::initial_case), "no nodal_load has case '" + s.initial_case + "'");
   }
   read_node_values(t, initial_displacement_binding(), *deck.model, s.initial_displacement);
   read_node_values(t, initial_velocity_binding(), *deck.model, s.initial_velocity);
 }
 
 void read_rayleigh(const ItemInput& r, RayleighDeckSettings& d) {
+  using R = RayleighDeckSettings;
   const auto& p = r.params;
-  d = rayleigh_binding().read(p);
+  const auto& b = rayleigh_binding();
+  d = b.read(p);
   d.given = true;
   d.where = r.where;
-  const bool by_freq = p.has("f1") || p.has("f2"), by_mode = p.has("mode1") || p.has("mode2"),
-             explicit_ = p.has("alpha") || p.has("beta");
+  const auto has = [&](auto member) { return b.has(p, member); };
+  const bool by_freq = has(&R::f1) || has(&R::f2), by_mode = has(&R::mode1) || has(&R::mode2),
+             explicit_ = has(&R::alpha) || has(&R::beta);
   if (by_freq + by_mode + explicit_ != 1)
     throw InputError(r.where, "<rayleigh> needs one of: zeta with f1 and f2, zeta with mode1 and mode2, or alpha and/or beta");
   d.kind = explicit_ ? RayleighDeckSettings::Kind::coefficients
            : by_freq ? RayleighDeckSettings::Kind::frequencies
                      : RayleighDeckSettings::Kind::modes;
   if (explicit_) {
-    if (p.has("zeta")) throw InputError(p.where("zeta"), "<rayleigh> with alpha/beta takes no zeta");
+    if (has(&R::zeta)) throw InputError(b.where(p, &R::zeta), "<rayleigh> with alpha/beta takes no zeta");
     return;
   }
-  if (!p.has("zeta")) throw InputError(r.where, "<rayleigh> needs zeta with its two frequencies or modes");
+  if (!has(&R::zeta)) throw InputError(r.where, "<rayleigh> needs zeta with its two frequencies or modes");
   if (by_freq) {
-    if (!p.has("f1") || !p.has("f2")) throw InputError(r.where, "<rayleigh> needs both f1 and f2");
-    if (d.f1 == d.f2) throw InputError(p.where("f2"), "<rayleigh> needs two different frequencies");
+    if (!has(&R::f1) || !has(&R::f2)) throw InputError(r.where, "<rayleigh> needs both f1 and f2");
+    if (d.f1 == d.f2) throw InputError(b.where(p, &R::f2), "<rayleigh> needs two different frequencies");
   } else {
-    if (!p.has("mode1") || !p.has("mode2")) throw InputError(r.where, "<rayleigh> needs both mode1 and mode2");
-    if (d.mode1 == d.mode2) throw InputError(p.where("mode2"), "<rayleigh> needs two different modes");
+    if (!has(&R::mode1) || !has(&R::mode2)) throw InputError(r.where, "<rayleigh> needs both mode1 and mode2");
+    if (d.mode1 == d.mode2) throw InputError(b.where(p, &R::mode2), "<rayleigh> needs two different modes");
   }
 }
 
 void read_dynamics(const ItemInput& analysis, const Registries& registries, Deck& deck, const InputLimits& limits) {
   for (const ItemInput* t : analysis.children_named("transient")) read_transient(*t, registries, deck, limits);
-  for (const ItemInput* r : analysis.children_named("rayleigh")) read_rayleigh(*r, deck.rayleigh);
-  for (const ItemInput* m : analysis.children_named("modal_damping")) deck.modal_damping.push_back(modal_damping_binding().read(m->params));
+  for (const ItemInput* r : analysis.children_named(rayleigh_binding().schema().name)) read_rayleigh(*r, deck.rayleigh);
+  for (const ItemInput* m : analysis.children_named(modal_damping_binding().schema().name))
+    deck.modal_damping.push_back(modal_damping_binding().read(m->params));
 }
 
 void read_paraview(const ItemInput& in, ParaviewSettings& out) {
@@ -597,7 +672,7 @@ void read_paraview(const ItemInput& in, ParaviewSettings& out) {
   paraview_binding().fill(p, out);
   out.given = true;
   out.where = in.where;
-  if (out.t_end < out.t_start) throw InputError(p.where("end"), "paraview: end must not come before start");
+  if (out.t_end < out.t_start) throw InputError(paraview_binding().where(p, &ParaviewSettings::t_end), "paraview: end must not come before start");
 }
 
 void read_recorders(const ItemInput& recorders, const Registries& registries, Deck& deck) {
@@ -608,24 +683,26 @@ void read_recorders(const ItemInput& recorders, const Registries& registries, De
       deck.outputs.push_back({c, *t});
       continue;
     }
-    if (c.tag == "paraview") {
+    if (c.tag == paraview_binding().schema().name) {
       read_paraview(c, deck.paraview);
       continue;
     }
     const auto& bindings = recorder_bindings();
     const auto binding = std::find_if(bindings.begin(), bindings.end(), [&](const auto& b) { return b.schema().name == c.tag; });
     RecorderSpec r = binding->read(p);
-    r.type = c.tag;
+    r.type = recorder_types().value(c.tag);
     r.where = c.where;
-    if (!names.insert(r.name).second) throw InputError(p.where("name"), "duplicate recorder name '" + r.name + "'");
+    const auto where = [&](auto member) { return binding->where(p, member); };
+    if (!names.insert(r.name).second) throw InputError(where(&RecorderSpec::name), "duplicate recorder name '" + r.name + "'");
     if (r.name.find_first_of("/\\") != std::string::npos)
-      throw InputError(p.where("name"), "a recorder name becomes a file name: no slashes");
-    if (p.has("node")) {
-      r.node = deck.model->node_index(p.text("node"), p.where("node"));
+      throw InputError(where(&RecorderSpec::name), "a recorder name becomes a file name: no slashes");
+    if (r.type == RecorderType::element_forces) {
+      deck.model->element(r.element, where(&RecorderSpec::element));  // must exist
+    } else {
+      r.node = deck.model->node_index(r.node_ref, where(&RecorderSpec::node_ref));
       for (Dof d : r.dofs)
-        if (!deck.model->has_dof(d)) throw InputError(p.where("dofs"), "the model has no DOF " + std::string(dof_name(d)));
+        if (!deck.model->has_dof(d)) throw InputError(where(&RecorderSpec::dofs), "the model has no DOF " + std::string(dof_name(d)));
     }
-    if (p.has("element")) deck.model->element(r.element, p.where("element"));  // must exist
     deck.recorders.push_back(std::move(r));
   }
 }
@@ -637,7 +714,7 @@ void check_history_memory(const Deck& deck, const InputLimits& limits) {
   if (!deck.transient.given) return;
   double bytes = 0;
   for (const RecorderSpec& r : deck.recorders) {
-    const double channels = r.type == "element_forces" ? 12.0 : static_cast<double>(r.dofs.size());
+    const double channels = r.type == RecorderType::element_forces ? 12.0 : static_cast<double>(r.dofs.size());
     // A row: the time and the channels, and the vector that holds them (about 40 bytes).
     bytes += static_cast<double>(deck.transient.n_steps) / r.every * (8 * (1 + channels) + 40);
   }
@@ -657,15 +734,15 @@ Deck read(std::unique_ptr<SourceText> source, const Registries& given, const Inp
   const Registries& registries = reader.registries();
   const Schema root_s = root_schema(&registries);
   const ItemInput top = reader.item(root, reader.source_of(root), root_s);
-  for (const ItemInput* p : top.children_named("plugin"))
+  for (const ItemInput* p : top.children_named(plugin_binding().schema().name))
     if (p->where.file != top.where.file)
       throw InputError(p->where, "<plugin> must be written in the deck itself: plugins are loaded before fragments are included");
 
   Deck deck;
   deck.path = path;
-  if (top.params.has("title")) deck.title = top.params.text("title");
-  const ItemInput* model_in = top.children_named("model").front();
-  deck.model = std::make_unique<Model>(static_cast<int>(model_in->params.integer("dimension")));
+  deck.title = root_binding().read(top.params).title;
+  const ItemInput* model_in = top.children_named(model_binding().schema().name).front();
+  deck.model = std::make_unique<Model>(model_binding().read(model_in->params).dimension);
   deck.model->extension<InputLimits>() = limits;
   deck.model->extension<ExtensionRegistries>() = registries.extensions;  // for the items' builders (extension_registries.hpp)
   build_model(model_in->children, registries, *deck.model);

@@ -9,6 +9,8 @@ namespace trestle {
 
 namespace {
 
+constexpr const char* integrator_attribute = "integrator";  // declared and read here only
+
 bool same_spec(const ParamSpec& a, const ParamSpec& b) {
   return a.type == b.type && a.unit == b.unit && a.required == b.required && a.default_text == b.default_text &&
          a.min == b.min && a.max == b.max && a.min_exclusive == b.min_exclusive && a.max_exclusive == b.max_exclusive;
@@ -17,7 +19,7 @@ bool same_spec(const ParamSpec& a, const ParamSpec& b) {
 }  // namespace
 
 void add_integrator_attributes(Schema& transient, const Registries& r) {
-  transient.add(ParamSpec::choice("integrator", r.integrators.names(),
+  transient.add(ParamSpec::choice(integrator_attribute, r.integrators.names(),
                                   "Time integration scheme: a registered preset (Integrator presets, below), with its attributes.")
                     .defaults_to("newmark"));
   std::vector<std::string> owner;  // the preset that declared each attribute added here, by position
@@ -44,10 +46,10 @@ void add_integrator_attributes(Schema& transient, const Registries& r) {
   });
 }
 
-IntegratorParameters read_integrator(const ItemInput& t, const Registries& r) {
+IntegratorChoice read_integrator(const ItemInput& t, const Registries& r) {
   const ParamValues& p = t.params;
-  const std::string& name = p.text("integrator");
-  const IntegratorPreset& preset = r.integrators.get(name, p.where("integrator"));
+  const std::string& name = p.text(integrator_attribute);
+  const IntegratorPreset& preset = r.integrators.get(name, p.where(integrator_attribute));
   r.integrators.for_each([&](const std::string& other, const IntegratorPreset& o) {
     for (const ParamSpec& s : o.schema.params)
       if (p.given(s.name) && !preset.schema.find(s.name))
@@ -56,9 +58,9 @@ IntegratorParameters read_integrator(const ItemInput& t, const Registries& r) {
   for (const ParamSpec& s : preset.schema.params)
     if (s.required && !p.has(s.name)) throw InputError(t.where, "integrator=\"" + name + "\" needs the attribute " + s.name);
   try {
-    return preset.parameters(p);
+    return {name, preset.parameters(p)};
   } catch (const std::invalid_argument& e) {
-    throw InputError(p.where("integrator"), "integrator=\"" + name + "\": " + e.what());
+    throw InputError(p.where(integrator_attribute), "integrator=\"" + name + "\": " + e.what());
   }
 }
 

@@ -12,9 +12,14 @@ namespace trestle {
 // InputError when two presets declare one attribute name differently.
 void add_integrator_attributes(Schema& transient, const Registries& registries);
 
-// The parameters of the preset that <transient> names. Throws InputError at the attribute when
+struct IntegratorChoice {
+  std::string preset;  // its registered name
+  IntegratorParameters parameters;
+};
+
+// The preset that <transient> names, and its parameters. Throws InputError at the attribute when
 // it belongs to another preset only, or at <transient> when the preset's required attribute
 // is missing or its values are out of range together.
-IntegratorParameters read_integrator(const ItemInput& transient, const Registries& registries);
+IntegratorChoice read_integrator(const ItemInput& transient, const Registries& registries);
 
 }  // namespace trestle

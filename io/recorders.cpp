@@ -56,10 +56,13 @@ double final_writes_bound(const std::vector<const HistoryRecorder*>& histories, 
 
 namespace {
 
-std::string quantity_unit(const std::string& quantity, Dof d) {
+std::string quantity_unit(RecordedQuantity quantity, Dof d) {
   const std::string base(dof_unit(d));
-  if (quantity == "velocity") return base + "/s";
-  if (quantity == "acceleration") return base + "/s^2";
+  switch (quantity) {
+    case RecordedQuantity::velocity: return base + "/s";
+    case RecordedQuantity::acceleration: return base + "/s^2";
+    case RecordedQuantity::displacement: break;
+  }
   return base;
 }
 
@@ -70,9 +73,9 @@ std::vector<HistoryRecorder::Channel> node_channels(const RecorderSpec& r, const
     std::function<double(const ResponseView&)> f;
     if (eq < 0)
       f = [](const ResponseView&) { return 0.0; };  // a fixed DOF does not move
-    else if (r.quantity == "velocity")
+    else if (r.quantity == RecordedQuantity::velocity)
       f = [eq](const ResponseView& v) { return v.velocity(eq); };
-    else if (r.quantity == "acceleration")
+    else if (r.quantity == RecordedQuantity::acceleration)
       f = [eq](const ResponseView& v) { return v.acceleration(eq); };
     else
       f = [eq](const ResponseView& v) { return v.displacement(eq); };
@@ -169,9 +172,11 @@ std::vector<std::unique_ptr<HistoryRecorder>> make_recorders(const Deck& deck, c
   const Model& model = *deck.model;
   for (const RecorderSpec& r : deck.recorders) {
     std::vector<HistoryRecorder::Channel> channels;
-    if (r.type == "node_history") channels = node_channels(r, model, map);
-    else if (r.type == "reaction_history") channels = reaction_channels(r, model, map, rayleigh);
-    else channels = element_channels(r, model, map);
+    switch (r.type) {
+      case RecorderType::node_history: channels = node_channels(r, model, map); break;
+      case RecorderType::reaction_history: channels = reaction_channels(r, model, map, rayleigh); break;
+      case RecorderType::element_forces: channels = element_channels(r, model, map); break;
+    }
     out.push_back(std::make_unique<HistoryRecorder>(r.name, std::move(channels), r.every));
   }
   return out;

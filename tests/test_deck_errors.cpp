@@ -629,3 +629,28 @@ TEST_CASE("with a file root, a deck reads no file outside it and loads no plugin
   expect_error_from([&] { read_deck_text(name, plugin, trestle::test::builtin(), limits); }, name, 2, 9,
                     {"this deck may not load plugins"});
 }
+
+// The recorder's tag and quantity= are enums read through one table each (io/deck.hpp): a
+// word outside them is an error at the element or the attribute, listing the valid words.
+TEST_CASE("a recorder of an unknown type or quantity is refused where it is written") {
+  const auto recorder = [](const std::string& r) {
+    return "<trestle version=\"1\">\n<model><node id=\"a\"/></model>\n"
+           "<analysis><transient dt=\"1e-3\" n_steps=\"10\"/></analysis>\n<recorders>" + r + "</recorders>\n</trestle>\n";
+  };
+  expect_error(recorder("<node_history name=\"u\" node=\"a\" dofs=\"uz\" quantity=\"speed\"/>"), 4, 54,
+               {"speed", "displacement", "velocity", "acceleration"});
+  expect_error(recorder("<node_histroy name=\"u\" node=\"a\" dofs=\"uz\"/>"), 4, 12,
+               {"unknown element <node_histroy> inside <recorders>", "node_history", "reaction_history", "element_forces"});
+  expect_error(recorder("<reaction_history name=\"r\" node=\"a\" dofs=\"uz\" quantity=\"velocity\"/>"), 4, 58,
+               {"unknown attribute 'quantity' on <reaction_history>"});
+}
+
+TEST_CASE("an integrator parameter out of its range is refused at the attribute") {
+  const auto transient = [](const std::string& a) {
+    return "<trestle version=\"1\">\n<model><node id=\"a\"/></model>\n<analysis><transient dt=\"1e-3\" n_steps=\"10\" " + a +
+           "/></analysis>\n</trestle>\n";
+  };
+  expect_error(transient("integrator=\"hht\" alpha=\"-0.5\""), 3, 62, {"alpha", "-0.5"});
+  expect_error(transient("integrator=\"newmark\" gamma=\"0.4\""), 3, 66, {"gamma", "0.4"});
+  expect_error(transient("integrator=\"generalized_alpha\" rho_inf=\"1.5\""), 3, 76, {"rho_inf", "1.5"});
+}

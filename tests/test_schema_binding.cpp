@@ -130,6 +130,29 @@ TEST_CASE("a binding's ranges and choices are still checked by the reader, at fi
   CHECK_THAT(error("count=\"2\"").message(), Contains("missing required attribute 'mass'"));
 }
 
+TEST_CASE("a binding finds a parameter by its member: name, location, whether given") {
+  const FieldBinding<Probe> b = probe_binding();
+  CHECK(b.name_of(&Probe::mass) == "mass");
+  CHECK(b.name_of(&Probe::colour) == "colour");
+  CHECK(b.name_of(&Probe::limit) == "limit");
+  CHECK(b.name_of(&Probe::untouched) == "other");
+  FieldBinding<Probe> partial("partial", "Binds the mass only.");
+  partial.real("mass", &Probe::mass, "kg", "Mass.");
+  CHECK_THROWS_AS(partial.name_of(&Probe::count), std::logic_error);  // a member no parameter fills
+  ParamValues values;
+  Registries r = test::builtin();
+  r.model_items.add("probe", {b.schema(), [&](const ItemInput& in, Model&) { values = in.params; }});
+  read_deck_text("probe.xml", test::in_model("<probe count=\"2\" mass=\"1\"/>\n"), r);
+  const SourceLocation at = b.where(values, &Probe::mass);
+  CHECK(at.line == 3);
+  CHECK(at.column == 18);  // <probe count="2" mass=: the attribute's first character
+  CHECK(b.has(values, &Probe::mass));
+  CHECK(b.given(values, &Probe::mass));
+  CHECK(b.has(values, &Probe::colour));          // by default
+  CHECK_FALSE(b.given(values, &Probe::colour));  // but not written
+  CHECK_FALSE(b.has(values, &Probe::limit));     // optional, absent
+}
+
 TEST_CASE("a choice table maps both ways") {
   const ChoiceTable<Colour> t{{"red", Colour::red}, {"blue", Colour::blue}};
   CHECK(t.value("blue") == Colour::blue);

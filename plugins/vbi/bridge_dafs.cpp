@@ -5,8 +5,7 @@
 namespace trestle::vbi {
 
 bool has_static_counterpart(const RecorderSpec& r) {
-  return r.type == "reaction_history" || r.type == "element_forces" ||
-         (r.type == "node_history" && r.quantity == "displacement");
+  return r.type != RecorderType::node_history || r.quantity == RecordedQuantity::displacement;
 }
 
 std::vector<RunSummary::Daf> bridge_dafs(const Deck& deck, const DofMap& map, const VbiProblem& problem,

@@ -69,8 +69,9 @@ int run_influence_command(const std::string& deck_path, const std::string& out_d
     throw InputError({deck_path, 0, 0}, "the deck records no response with an influence line: add a node_history of "
                                         "displacement, a reaction_history or element_forces to <recorders>");
   for (const RecorderSpec& r : deck.recorders)
-    if (r.type == "node_history" && r.quantity != "displacement")
-      std::printf("note: recorder '%s' records %s, which has no influence line; left out\n", r.name.c_str(), r.quantity.c_str());
+    if (r.type == RecorderType::node_history && r.quantity != RecordedQuantity::displacement)
+      std::printf("note: recorder '%s' records %s, which has no influence line; left out\n", r.name.c_str(),
+                  recorded_quantities().name(r.quantity).c_str());
   const double deck_z = deck.model->nodes().empty() ? 0.0 : deck.model->nodes().front().x[2];
   for (const auto& r : results) {
     std::printf("\nInfluence line '%s' (load %s): %zu positions from %g to %g m\n", r.id.c_str(), r.load.c_str(),

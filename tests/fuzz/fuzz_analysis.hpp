@@ -119,7 +119,7 @@ inline void run_dynamics(const Deck& deck, const DofMap& map, std::ostream& sink
   if (complete) {
     std::vector<int> eqs;
     for (const RecorderSpec& r : deck.recorders)
-      if (r.type == "node_history" && r.quantity == "displacement")
+      if (r.type == RecorderType::node_history && r.quantity == RecordedQuantity::displacement)
         for (Dof d : r.dofs) eqs.push_back(map.equation(r.node, d));
     if (!eqs.empty()) (void)vbi::crawl_static_peaks(*deck.model, map, *problem, settings, eqs);
   }

@@ -109,8 +109,8 @@ const FieldBinding<FixInput>& fix_binding() {
 void build_fix(const ItemInput& in, Model& model) {
   const auto& p = in.params;
   const FixInput f = fix_binding().read(p);
-  const std::size_t node = model.node_index(f.node, p.where("node"));
-  for (Dof d : f.dofs) model.fix(node, d, p.where("dofs"));
+  const std::size_t node = model.node_index(f.node, fix_binding().where(p, &FixInput::node));
+  for (Dof d : f.dofs) model.fix(node, d, fix_binding().where(p, &FixInput::dofs));
 }
 
 struct NodalLoadInput {
@@ -152,10 +152,11 @@ const FieldBinding<NodalLoadInput>& nodal_load_binding() {
 
 void build_nodal_load(const ItemInput& in, Model& model) {
   const auto& p = in.params;
-  const NodalLoadInput l = nodal_load_binding().read(p);
-  const std::size_t node = model.node_index(l.node, p.where("node"));
+  const auto& b = nodal_load_binding();
+  const NodalLoadInput l = b.read(p);
+  const std::size_t node = model.node_index(l.node, b.where(p, &NodalLoadInput::node));
   std::shared_ptr<const TimeFunction> function;
-  if (l.function) function = model.time_function(*l.function, p.where("function"));
+  if (l.function) function = model.time_function(*l.function, b.where(p, &NodalLoadInput::function));
   bool any = false;
   for (const LoadComponent& c : load_components) {
     const std::optional<double>& value = l.*c.member;

@@ -20,11 +20,13 @@ struct TimeFunctionKind {
   std::function<std::shared_ptr<const TimeFunction>(const ParamValues&)> make;
 };
 
+// make(input, where): where(&Input::member) is the location of that member's attribute.
 template <class Input, class Make>
 TimeFunctionKind time_function_kind(FieldBinding<Input> b, Make make) {
   auto binding = std::make_shared<FieldBinding<Input>>(std::move(b));
-  return {std::make_shared<Schema>(binding->schema()),
-          [binding, make](const ParamValues& p) { return make(binding->read(p), p); }};
+  return {std::make_shared<Schema>(binding->schema()), [binding, make](const ParamValues& p) {
+            return make(binding->read(p), [&](auto member) { return binding->where(p, member); });
+          }};
 }
 
 struct ConstantInput { double value = 1; };
@@ -50,20 +52,20 @@ const std::vector<TimeFunctionKind>& time_function_kinds() {
     r.real("t0", &RampInput::t0, "s", "Start time.").defaults_to("0");
     r.real("t1", &RampInput::t1, "s", "Time at which the ramp reaches 1 (after t0).");
     return std::vector<TimeFunctionKind>{
-        time_function_kind(c, [](const ConstantInput& in, const ParamValues&) { return constant_function(in.value); }),
-        time_function_kind(t, [](const TableInput& in, const ParamValues& p) {
+        time_function_kind(c, [](const ConstantInput& in, const auto&) { return constant_function(in.value); }),
+        time_function_kind(t, [](const TableInput& in, const auto& where) {
           try {
             return table_function(in.times, in.values);
           } catch (const std::invalid_argument& e) {
-            throw InputError(p.where("times"), e.what());
+            throw InputError(where(&TableInput::times), e.what());
           }
         }),
-        time_function_kind(h, [](const HarmonicInput& in, const ParamValues&) {
+        time_function_kind(h, [](const HarmonicInput& in, const auto&) {
           return harmonic_function(in.amplitude, in.frequency, in.phase, in.offset);
         }),
-        time_function_kind(st, [](const RampInput& in, const ParamValues&) { return step_function(in.t0); }),
-        time_function_kind(r, [](const RampInput& in, const ParamValues& p) {
-          if (!(in.t1 > in.t0)) throw InputError(p.where("t1"), "a ramp needs t1 > t0");
+        time_function_kind(st, [](const RampInput& in, const auto&) { return step_function(in.t0); }),
+        time_function_kind(r, [](const RampInput& in, const auto& where) {
+          if (!(in.t1 > in.t0)) throw InputError(where(&RampInput::t1), "a ramp needs t1 > t0");
           return ramp_function(in.t0, in.t1);
         }),
     };
@@ -144,17 +146,19 @@ const FieldBinding<MovingLoadInput>& moving_load_binding() {
 }
 
 void build_moving_load(const ItemInput& in, Model& model) {
-  const auto& p = in.params;
-  const MovingLoadInput m = moving_load_binding().read(p);
+  using M = MovingLoadInput;
+  const auto& b = moving_load_binding();
+  const MovingLoadInput m = b.read(in.params);
+  const auto where = [&](auto member) { return b.where(in.params, member); };
   std::shared_ptr<const Lane> lane;
   const bool beam = m.from || m.to;
   if (beam == m.grillage.has_value())
     throw InputError(in.where, "moving_load '" + m.id + "': give either from and to (a beam line) or grillage (a lane)");
   if (beam) {
     if (!m.from || !m.to) throw InputError(in.where, "moving_load '" + m.id + "': a beam line needs from and to");
-    lane = beam_line_lane(model, model.node_index(*m.from, p.where("from")), model.node_index(*m.to, p.where("to")), in.where);
+    lane = beam_line_lane(model, model.node_index(*m.from, where(&M::from)), model.node_index(*m.to, where(&M::to)), in.where);
   } else {
-    lane = grillage_lane(model, model.deck_grid(*m.grillage, p.where("grillage")), m.offset, p.where("offset"));
+    lane = grillage_lane(model, model.deck_grid(*m.grillage, where(&M::grillage)), m.offset, where(&M::offset));
   }
   std::vector<Axle> axles;
   for (const ItemInput* a : in.children_named("axle"))

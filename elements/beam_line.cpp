@@ -115,18 +115,20 @@ std::string metres(double x) {
 }
 
 void build_beam_line(const ItemInput& in, Model& model) {
-  const auto& p = in.params;
-  const LineInput line = beam_line_binding().read(p);
+  using Line = LineInput;
+  const auto& binding = beam_line_binding();
+  const LineInput line = binding.read(in.params);
+  const auto where = [&](auto member) { return binding.where(in.params, member); };
   const std::string& id = line.id;
   const bool three_d = model.dimension() == 3;
   const LineElement type = line.element.value_or(three_d ? LineElement::frame3d : LineElement::beam2d);
-  if (type == LineElement::frame3d && !three_d) throw InputError(p.where("element"), "frame3d needs a 3D model (dimension=\"3\")");
-  if (type == LineElement::beam2d && three_d) throw InputError(p.where("element"), "beam2d needs a 2D model (dimension=\"2\")");
+  if (type == LineElement::frame3d && !three_d) throw InputError(where(&Line::element), "frame3d needs a 3D model (dimension=\"3\")");
+  if (type == LineElement::beam2d && three_d) throw InputError(where(&Line::element), "beam2d needs a 2D model (dimension=\"2\")");
   if (line.length.has_value() == line.spans.has_value())
     throw InputError(in.where, "beam_line '" + id + "': give either length or spans");
   const std::vector<double> spans = line.spans ? *line.spans : std::vector<double>{*line.length};
   for (double L : spans)
-    if (!(L > 0)) throw InputError(p.where("spans"), "beam_line '" + id + "': every span must be longer than 0");
+    if (!(L > 0)) throw InputError(where(&Line::spans), "beam_line '" + id + "': every span must be longer than 0");
   const double length = std::accumulate(spans.begin(), spans.end(), 0.0), tol = 1e-9 * length;
   const long n_div = line.n_div;
   // Refused before a node is made, by the memory the line would need (core/input_limits.hpp).
@@ -134,7 +136,7 @@ void build_beam_line(const ItemInput& in, Model& model) {
   size.nodes = static_cast<double>(n_div) * static_cast<double>(spans.size()) + 1;
   size.elements = size.nodes - 1;
   size.dofs = (three_d ? 6 : 3) * size.nodes;
-  check_model_size(input_limits(model), size, p.where("n_div"), "beam_line '" + id + "': spans x n_div + 1");
+  check_model_size(input_limits(model), size, where(&Line::n_div), "beam_line '" + id + "': spans x n_div + 1");
   // Stations: the uniform divisions of each span, the supports and the named stations.
   std::vector<double> xs;
   double x0 = 0;
@@ -143,17 +145,17 @@ void build_beam_line(const ItemInput& in, Model& model) {
     x0 += L;
   }
   xs.push_back(length);
-  auto on_line = [&](double x, const ItemInput& c) {
+  auto on_line = [&](double x, const SourceLocation& x_where) {
     if (x < -tol || x > length + tol)
-      throw InputError(c.params.where("x"), "x = " + metres(x) + " lies off beam_line '" + id + "' (0 to " + metres(length) + ")");
+      throw InputError(x_where, "x = " + metres(x) + " lies off beam_line '" + id + "' (0 to " + metres(length) + ")");
     return std::clamp(x, 0.0, length);
   };
   std::vector<std::pair<SupportInput, const ItemInput*>> supports;
   for (const ItemInput* c : in.children_named("support")) supports.emplace_back(support_binding().read(c->params), c);
   std::vector<std::pair<StationInput, const ItemInput*>> named;
   for (const ItemInput* c : in.children_named("station")) named.emplace_back(station_binding().read(c->params), c);
-  for (const auto& [s, c] : supports) xs.push_back(on_line(s.x, *c));
-  for (const auto& [s, c] : named) xs.push_back(on_line(s.x, *c));
+  for (const auto& [s, c] : supports) xs.push_back(on_line(s.x, support_binding().where(c->params, &SupportInput::x)));
+  for (const auto& [s, c] : named) xs.push_back(on_line(s.x, station_binding().where(c->params, &StationInput::x)));
   std::sort(xs.begin(), xs.end());
   std::vector<double> st;
   for (double x : xs)
@@ -171,10 +173,10 @@ void build_beam_line(const ItemInput& in, Model& model) {
   for (std::size_t i = 0; i < st.size(); ++i) {
     nodes.push_back(model.add_node({names[i], {start[0] + st[i], start[1], start[2]}, in.where}));
   }
-  const Section& sec = model.section(line.section, p.where("section"));
+  const Section& sec = model.section(line.section, where(&Line::section));
   if (type == LineElement::frame3d && (sec.Iz <= 0 || sec.J <= 0))
-    throw InputError(p.where("section"), "beam_line '" + id + "': section '" + sec.id + "' needs Iz > 0 and J > 0 for frame3d");
-  const BeamProperties props = BeamProperties::from(model.material(line.material, p.where("material")), sec, line.mass);
+    throw InputError(where(&Line::section), "beam_line '" + id + "': section '" + sec.id + "' needs Iz > 0 and J > 0 for frame3d");
+  const BeamProperties props = BeamProperties::from(model.material(line.material, where(&Line::material)), sec, line.mass);
   for (std::size_t i = 0; i + 1 < st.size(); ++i) {
     const std::string eid = id + ".e" + std::to_string(i + 1);
     const Vec3 &a = model.nodes()[nodes[i]].x, &b = model.nodes()[nodes[i + 1]].x;
@@ -186,8 +188,8 @@ void build_beam_line(const ItemInput& in, Model& model) {
   }
   if (supports.empty() && line.spans) {
     double x = 0;
-    fix_all(model, nodes[station_of(0)], support_dofs(SupportType::pin, three_d), p.where("spans"));
-    for (double L : spans) fix_all(model, nodes[station_of(x += L)], support_dofs(SupportType::roller, three_d), p.where("spans"));
+    fix_all(model, nodes[station_of(0)], support_dofs(SupportType::pin, three_d), where(&Line::spans));
+    for (double L : spans) fix_all(model, nodes[station_of(x += L)], support_dofs(SupportType::roller, three_d), where(&Line::spans));
   }
   for (const auto& [s, c] : supports) {
     std::vector<Dof> dofs = support_dofs(s.type, three_d);

@@ -82,15 +82,17 @@ const FieldBinding<GrillageInput>& grillage_binding() {
 }
 
 void build_grillage(const ItemInput& in, Model& model) {
-  const auto& p = in.params;
-  const GrillageInput gi = grillage_binding().read(p);
+  using G = GrillageInput;
+  const auto& binding = grillage_binding();
+  const GrillageInput gi = binding.read(in.params);
+  const auto where = [&](auto member) { return binding.where(in.params, member); };
   GrillageSpec g;
   g.id = gi.id;
   g.origin = gi.origin;
   if (gi.length.has_value() == gi.spans.has_value()) throw InputError(in.where, "grillage '" + g.id + "': give either length or spans");
   const std::vector<double> spans = gi.spans.value_or(std::vector<double>{});
   for (double L : spans)
-    if (!(L > 0)) throw InputError(p.where("spans"), "grillage '" + g.id + "': every span must be longer than 0");
+    if (!(L > 0)) throw InputError(where(&G::spans), "grillage '" + g.id + "': every span must be longer than 0");
   g.length = gi.length ? *gi.length : std::accumulate(spans.begin(), spans.end(), 0.0);
   g.width = gi.width;
   // Refused before a node is made: the counts are checked as read, before they become ints.
@@ -101,7 +103,7 @@ void build_grillage(const ItemInput& in, Model& model) {
   size.nodes = n_lines * n_stations;
   size.elements = n_lines * (n_stations - 1) + (n_lines - 1) * n_stations;
   size.dofs = 6 * size.nodes;
-  check_model_size(input_limits(model), size, p.where("n_div"), "grillage '" + g.id + "': n_lines x (n_div + 1)");
+  check_model_size(input_limits(model), size, where(&G::n_div), "grillage '" + g.id + "': n_lines x (n_div + 1)");
   g.n_lines = static_cast<int>(gi.n_lines);
   g.n_div = static_cast<int>(gi.n_div);
   if (gi.stations) g.extra_stations = *gi.stations;
@@ -114,14 +116,14 @@ void build_grillage(const ItemInput& in, Model& model) {
     }
     g.n_div = 1;
   }
-  g.material = &model.material(gi.material, p.where("material"));
+  g.material = &model.material(gi.material, where(&G::material));
   if (gi.thickness) g.thickness = *gi.thickness;
-  auto section = [&](const std::optional<std::string>& id, const char* name) -> const Section* {
-    return id ? &model.section(*id, p.where(name)) : nullptr;
+  auto section = [&](std::optional<std::string> G::*member) -> const Section* {
+    return gi.*member ? &model.section(*(gi.*member), where(member)) : nullptr;
   };
-  g.longitudinal = section(gi.longitudinal_section, "longitudinal_section");
-  g.edge = section(gi.edge_section, "edge_section");
-  g.transverse = section(gi.transverse_section, "transverse_section");
+  g.longitudinal = section(&G::longitudinal_section);
+  g.edge = section(&G::edge_section);
+  g.transverse = section(&G::transverse_section);
   g.transverse_mass = gi.transverse_mass;
   g.mass_form = gi.mass;
   g.where = in.where;
@@ -145,7 +147,7 @@ void build_grillage(const ItemInput& in, Model& model) {
       GrillageSupport sup;
       sup.x = x;
       sup.fixed = support_type_dofs(k == 0 ? "pin" : "roller");
-      sup.where = p.where("spans");
+      sup.where = where(&G::spans);
       g.supports.push_back(std::move(sup));
       if (k < spans.size()) x += spans[k];
     }

@@ -67,34 +67,36 @@ std::string metres(double x) {
 }
 
 void build_rail_track(const ItemInput& in, Model& model) {
-  const auto& p = in.params;
-  const TrackInput track = rail_track_binding().read(p);
+  using T = TrackInput;
+  const auto& binding = rail_track_binding();
+  const TrackInput track = binding.read(in.params);
+  const auto where = [&](auto member) { return binding.where(in.params, member); };
   const std::string& id = track.id;
   if (model.dimension() != 2) throw InputError(in.where, "rail_track '" + id + "' needs a 2D model (dimension=\"2\")");
   const double a = track.sleeper_spacing, length = track.length;
   const double bays = std::round(length / a);
   if (bays < 1 || std::abs(bays * a - length) > 1e-9 * length)
-    throw InputError(p.where("length"), "rail_track '" + id + "': length " + metres(length) + " is not a whole number of sleeper spacings (" +
+    throw InputError(where(&T::length), "rail_track '" + id + "': length " + metres(length) + " is not a whole number of sleeper spacings (" +
                                             metres(a) + ")");
   const long n_bays = static_cast<long>(bays), div = track.rail_div;
   ModelSize size;
   size.nodes = static_cast<double>(n_bays * div + 1 + n_bays + 1);
   size.elements = static_cast<double>(n_bays * div + 3 * (n_bays + 1));
   size.dofs = 3 * size.nodes;
-  check_model_size(input_limits(model), size, p.where("length"), "rail_track '" + id + "'");
+  check_model_size(input_limits(model), size, where(&T::length), "rail_track '" + id + "'");
   if (track.deck_from.has_value() != track.deck_to.has_value()) throw InputError(in.where, "rail_track '" + id + "': give deck_from and deck_to together");
   double deck_x0 = 1, deck_x1 = 0;  // an empty range: all on the ground
   Vec3 deck{};
   if (track.deck_from) {
-    const Vec3 f = model.nodes()[model.node_index(*track.deck_from, p.where("deck_from"))].x;
-    const Vec3 t = model.nodes()[model.node_index(*track.deck_to, p.where("deck_to"))].x;
+    const Vec3 f = model.nodes()[model.node_index(*track.deck_from, where(&T::deck_from))].x;
+    const Vec3 t = model.nodes()[model.node_index(*track.deck_to, where(&T::deck_to))].x;
     if (std::abs(f[2] - t[2]) > 1e-9 || std::abs(f[1] - t[1]) > 1e-9 || !(t[0] > f[0]))
-      throw InputError(p.where("deck_to"), "rail_track '" + id + "': the deck line must be straight along +x from deck_from to deck_to");
+      throw InputError(where(&T::deck_to), "rail_track '" + id + "': the deck line must be straight along +x from deck_from to deck_to");
     deck = f, deck_x0 = f[0], deck_x1 = t[0];
   }
   const Vec3& start = track.start;
-  const BeamProperties rail = BeamProperties::from(model.material(track.rail_material, p.where("rail_material")),
-                                                   model.section(track.rail_section, p.where("rail_section")), MassForm::consistent);
+  const BeamProperties rail = BeamProperties::from(model.material(track.rail_material, where(&T::rail_material)),
+                                                   model.section(track.rail_section, where(&T::rail_section)), MassForm::consistent);
   // Rail: nodes at every sleeper and between; only uz and ry of the rail carry the load, its
   // axial DOF is held (no axial force reaches it in a linear 2D model).
   std::vector<std::size_t> rail_nodes;
@@ -118,7 +120,7 @@ void build_rail_track(const ItemInput& in, Model& model) {
     if (x >= deck_x0 - tol && x <= deck_x1 + tol) {
       const std::size_t n = model.node_at({x, deck[1], deck[2]}, tol);
       if (n == Model::npos)
-        throw InputError(p.where("deck_from"), "rail_track '" + id + "': no deck node under the sleeper at x = " + metres(x) +
+        throw InputError(where(&T::deck_from), "rail_track '" + id + "': no deck node under the sleeper at x = " + metres(x) +
                                                    " (give the deck a node at every sleeper, e.g. n_div or stations of its beam_line)");
       below = n;
       z_below = deck[2];

@@ -60,9 +60,11 @@ struct BeamInput {
 };
 BeamInput beam_input(const FieldBinding<BeamAttributes>& binding, const ItemInput& in, const Model& model) {
   const auto& p = in.params;
-  const BeamAttributes a = binding.read(p);
-  return {a, model.node_index(a.n1, p.where("n1")), model.node_index(a.n2, p.where("n2")),
-          BeamProperties::from(model.material(a.material, p.where("material")), model.section(a.section, p.where("section")),
+  using B = BeamAttributes;
+  const B a = binding.read(p);
+  const auto where = [&](std::string B::*member) { return binding.where(p, member); };
+  return {a, model.node_index(a.n1, where(&B::n1)), model.node_index(a.n2, where(&B::n2)),
+          BeamProperties::from(model.material(a.material, where(&B::material)), model.section(a.section, where(&B::section)),
                                a.mass)};
 }
 
@@ -90,7 +92,7 @@ std::unique_ptr<Element> create_frame3d(const ItemInput& in, const Model& model)
   const auto b = beam_input(frame3d_binding(), in, model);
   const auto& sec = model.section(b.a.section);
   if (sec.Iz <= 0 || sec.J <= 0)
-    throw InputError(in.params.where("section"), "frame3d '" + b.a.id + "': section '" + sec.id +
+    throw InputError(frame3d_binding().where(in.params, &BeamAttributes::section), "frame3d '" + b.a.id + "': section '" + sec.id +
                                                      "' needs Iz > 0 and J > 0 in a 3D frame");
   return located(in, [&] {
     return std::make_unique<Frame3d>(b.a.id, b.n1, b.n2, model.nodes()[b.n1].x,
@@ -123,10 +125,11 @@ const FieldBinding<SpringInput>& spring_binding() {
 
 std::unique_ptr<Element> create_spring(const ItemInput& in, const Model& model) {
   const auto& p = in.params;
-  const SpringInput s = spring_binding().read(p);
-  const std::size_t n1 = model.node_index(s.n1, p.where("n1"));
+  const auto& b = spring_binding();
+  const SpringInput s = b.read(p);
+  const std::size_t n1 = model.node_index(s.n1, b.where(p, &SpringInput::n1));
   std::optional<std::size_t> n2;
-  if (s.n2) n2 = model.node_index(*s.n2, p.where("n2"));
+  if (s.n2) n2 = model.node_index(*s.n2, b.where(p, &SpringInput::n2));
   if (s.k == 0 && s.c == 0) throw InputError(in.where, "spring '" + s.id + "': give k or c");
   return located(in, [&] { return std::make_unique<SpringDashpot>(s.id, n1, n2, s.dof, s.k, s.c); });
 }
@@ -153,13 +156,15 @@ const FieldBinding<PointMassInput>& point_mass_binding() {
 
 std::unique_ptr<Element> create_point_mass(const ItemInput& in, const Model& model) {
   const auto& p = in.params;
-  const PointMassInput m = point_mass_binding().read(p);
+  using P = PointMassInput;
+  const auto& b = point_mass_binding();
+  const P m = b.read(p);
   if (model.dimension() == 2)
-    for (const char* name : {"Ixx", "Izz"})
-      if (p.real(name) != 0)
-        throw InputError(p.where(name), std::string(name) + " has no DOF to act on in a 2D model");
+    for (double P::*inertia : {&P::Ixx, &P::Izz})
+      if (m.*inertia != 0)
+        throw InputError(b.where(p, inertia), b.name_of(inertia) + " has no DOF to act on in a 2D model");
   return located(in, [&] {
-    return std::make_unique<PointMass>(m.id, model.node_index(m.node, p.where("node")), model.dimension(), m.mass,
+    return std::make_unique<PointMass>(m.id, model.node_index(m.node, b.where(p, &P::node)), model.dimension(), m.mass,
                                        Vec3{m.Ixx, m.Iyy, m.Izz});
   });
 }
@@ -181,7 +186,8 @@ const FieldBinding<SupportedNode>& elastic_support_binding() {
 
 void build_elastic_support(const ItemInput& in, Model& model) {
   const auto& p = in.params;
-  const std::size_t node = model.node_index(elastic_support_binding().read(p).node, p.where("node"));
+  const auto& b = elastic_support_binding();
+  const std::size_t node = model.node_index(b.read(p).node, b.where(p, &SupportedNode::node));
   bool any = false;
   for (std::size_t i = 0; i < 6; ++i) {
     const double k = p.real(k_names[i]), c = p.real(c_names[i]);

@@ -639,7 +639,7 @@ TEST_CASE("a recorder of an unknown type or quantity is refused where it is writ
   };
   expect_error(recorder("<node_history name=\"u\" node=\"a\" dofs=\"uz\" quantity=\"speed\"/>"), 4, 54,
                {"speed", "displacement", "velocity", "acceleration"});
-  expect_error(recorder("<node_histroy name=\"u\" node=\"a\" dofs=\"uz\"/>"), 4, 12,
+  expect_error(recorder("<node_histroy name=\"u\" node=\"a\" dofs=\"uz\"/>"), 4, 13,
                {"unknown element <node_histroy> inside <recorders>", "node_history", "reaction_history", "element_forces"});
   expect_error(recorder("<reaction_history name=\"r\" node=\"a\" dofs=\"uz\" quantity=\"velocity\"/>"), 4, 58,
                {"unknown attribute 'quantity' on <reaction_history>"});

@@ -28,7 +28,9 @@ void add_integrator_attributes(Schema& transient, const Registries& r) {
     for (const ParamSpec& p : preset.schema.params) {
       if (const ParamSpec* seen = transient.find(p.name)) {
         const auto k = seen - transient.params.data();
-        const bool shared = k >= static_cast<std::ptrdiff_t>(first) && same_spec(*seen, p);
+        ParamSpec as_added = p;
+        as_added.required = false;  // as the first preset's was added, below: a required one is shared too
+        const bool shared = k >= static_cast<std::ptrdiff_t>(first) && same_spec(*seen, as_added);
         if (!shared)
           throw InputError({}, "integrator preset '" + name + "' declares the attribute '" + p.name + "' of <transient> unlike " +
                                    (k < static_cast<std::ptrdiff_t>(first) ? std::string("<transient> itself")

@@ -255,6 +255,20 @@ TEST_CASE("integrator presets: one registered by a plugin is read from its attri
   r.absorb(std::move(plugin), "test plugin");
   const Deck d = read_deck_text("test.xml", transient_deck("integrator=\"collocation_test\" theta=\"0.8\""), r);
   check_parameters(d.transient.integrator_parameters, 0, 0, 0.2, 0.5);
+  // The same preset with its attribute bound to a struct (bound_preset, docs/extending.md).
+  struct Theta {
+    double theta = 1;
+  };
+  FieldBinding<Theta> bound("bound_collocation_test", "A bound preset of a test.");
+  bound.real("theta", &Theta::theta, "1", "A factor.").at_least(0).at_most(1);
+  Registries bound_plugin;
+  bound_plugin.integrators.add("bound_collocation_test", bound_preset(bound, [](const Theta& t) {
+    return IntegratorParameters::newmark(0.25 * t.theta, 0.5);
+  }));
+  r.absorb(std::move(bound_plugin), "bound test plugin");
+  const Deck db = read_deck_text("test.xml", transient_deck("integrator=\"bound_collocation_test\" theta=\"0.6\""), r);
+  check_parameters(db.transient.integrator_parameters, 0, 0, 0.15, 0.5);
+  CHECK(db.transient.integrator == "bound_collocation_test");
   // An attribute a second preset declares differently is refused when the schema is built.
   Registries clash;
   Schema c("clash_test", "Clashes.");

@@ -12,6 +12,8 @@
 //                                  the lab crossing and on examples/highway-bridge
 //   build/bench/bench_vbi --modal-mesh  the highway example's bridge at 20, 40 and 80 divisions a
 //                                  span: direct against modal bridge (20 modes), smooth road
+//   build/bench/bench_vbi --modal-profile N [direct]  one --modal configuration (smooth road,
+//                                  iterative, 20 modes or direct) N times, for perf or callgrind
 //   build/bench/bench_vbi --shared N lab crossings on class A roads at several speeds, as a study
 //                                  runs each case (read, set up, step), with and without a shared bridge
 #include <algorithm>
@@ -233,6 +235,19 @@ int modal_mesh(const Registries& reg) {
   return 0;
 }
 
+// One configuration of --modal, repeated, for a profiler (perf record, callgrind): the highway
+// example, smooth road, iterative coupling, modal bridge at 20 modes (direct with "direct").
+int modal_profile(const Registries& reg, int runs, bool direct) {
+  const std::string path = "examples/highway-bridge/highway-bridge.xml";
+  std::string deck = read(path);
+  replace(deck, "road=\"class-b\"", "");
+  if (!direct) replace(deck, "duration=\"5.4\"", "duration=\"5.4\" method=\"modal\" n_modes=\"20\"");
+  const Timing t = best_of(runs, [&] { return run_vbi(path, deck, reg, "@50,-2.5,0"); });
+  std::printf("highway example, smooth, iterative, %s: least cpu of %d runs %.4f s (%.2f us/step), peak %.6f mm\n",
+              direct ? "direct" : "modal 20", runs, t.cpu, 1e6 * t.cpu / 2700, 1e3 * t.peak);
+  return 0;
+}
+
 // Rough against smooth (issue 14's target: at most 1.2x), on the lab crossing and on the
 // highway example as shipped, and the rough run on the exact harmonic sums for comparison.
 void rough_roads(const Registries& reg, int runs) {
@@ -350,13 +365,15 @@ int main(int argc, char** argv) {
   // Any other argument (--help included) is a mistake: say what there is rather than run it all.
   const std::string mode = argc > 1 ? argv[1] : "";
   if (!(mode.empty() || mode == "--lab" || mode == "--rough" || mode == "--shared" || mode == "--modal" ||
-        mode == "--modal-mesh") ||
-      (argc > 2 && mode != "--shared")) {
+        mode == "--modal-mesh" || mode == "--modal-profile") ||
+      (argc > 2 && mode != "--shared" && mode != "--modal-profile")) {
     std::fprintf(stderr,
-                 "usage: bench_vbi [--lab | --rough | --shared [N] | --modal | --modal-mesh]   (from the source root)\n"
+                 "usage: bench_vbi [--lab | --rough | --shared [N] | --modal | --modal-mesh | --modal-profile [N [direct]]]\n"
+                 "  (from the source root)\n"
                  "  no argument: every part; --lab: the seed lab crossing only; --rough: rough against smooth\n"
                  "  roads; --shared N: N study cases with and without a shared bridge; --modal: the modal bridge;\n"
-                 "  --modal-mesh: modal against direct bridge on finer meshes of the highway example\n");
+                 "  --modal-mesh: modal against direct bridge on finer meshes of the highway example;\n"
+                 "  --modal-profile N [direct]: the highway example's modal (or direct) run N times, for a profiler\n");
     return 2;
   }
   const bool lab_only = argc > 1 && std::string(argv[1]) == "--lab";
@@ -368,6 +385,8 @@ int main(int argc, char** argv) {
   }
   if (argc > 1 && std::string(argv[1]) == "--shared") return shared_bridge(reg, argc > 2 ? std::stoi(argv[2]) : 5);
   if (mode == "--modal-mesh") return modal_mesh(reg);
+  if (mode == "--modal-profile")
+    return modal_profile(reg, argc > 2 ? std::stoi(argv[2]) : 10, argc > 3 && std::string(argv[3]) == "direct");
   const std::string lab_path = "examples/seed-lab/lab-crossing.xml";
   std::string lab = read(lab_path), lab_mono = lab;
   replace(lab_mono, "coupling=\"iterative\"", "coupling=\"monolithic\"");

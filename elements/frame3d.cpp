@@ -70,25 +70,29 @@ Eigen::MatrixXd Frame3d::to_global(const Eigen::MatrixXd& local) const {
 
 namespace {
 
-// Local interpolation rows (3 x 12): translation linear along the axis (weights a0, a6), Hermite
-// across it (h), with theta_y = -dw/dx.
-using Rows = Eigen::Matrix<double, 3, 12>;
-Rows local_rows(double a0, double a6, const Eigen::Vector4d& h) {
-  Rows n = Rows::Zero();
-  n(0, 0) = a0;
-  n(0, 6) = a6;
-  n(1, 1) = h[0], n(1, 5) = h[1], n(1, 7) = h[2], n(1, 11) = h[3];
-  n(2, 2) = h[0], n(2, 4) = -h[1], n(2, 8) = h[2], n(2, 10) = -h[3];
-  return n;
-}
+// Local interpolation rows (3 x 12) n: translation linear along the axis (n(0, 0) = a0,
+// n(0, 6) = a6), Hermite across it (h: n(1, 1, 5, 7, 11) = h0..h3 and n(2, 2, 4, 8, 10) = h0, -h1,
+// h2, -h3), with theta_y = -dw/dx.
 
-// R' n T with T = diag(R, R, R, R), block by block, in fixed sizes: called for every wheel at
-// every step (three times), so it must not allocate beyond its result.
-Eigen::MatrixXd to_global_rows(const Eigen::Matrix3d& R, const Rows& n) {
+// R' n T with T = diag(R, R, R, R) for those rows n, block by block, in fixed
+// sizes: called for every wheel at every step (three times), so it must not allocate beyond its
+// result. A block of n has one nonzero a column (diag(a0, h0, h0), diag(a6, h2, h2), and h1 or h3
+// at (1, 2) and minus it at (2, 1)), so R' n_b is one product a coefficient: the dense product's
+// other terms are zeros, which change no sum but the sign of a zero one. Then (R' n_b) R as
+// before. Equal to the dense R' n_b R (tests/test_beam_elements.cpp).
+Eigen::MatrixXd to_global_rows(const Eigen::Matrix3d& R, double a0, double a6, const Eigen::Vector4d& h) {
   Eigen::MatrixXd out(3, 12);
+  Eigen::Matrix3d t;
   for (int b = 0; b < 4; ++b) {
-    const Eigen::Matrix3d block = R.transpose() * n.block<3, 3>(0, 3 * b) * R;
-    out.block<3, 3>(0, 3 * b) = block;
+    if (b % 2 == 0) {  // diagonal: t(i, j) = R(j, i) d_j
+      const double d[3] = {b == 0 ? a0 : a6, h[b], h[b]};
+      for (int j = 0; j < 3; ++j)
+        for (int i = 0; i < 3; ++i) t(i, j) = R(j, i) * d[j];
+    } else {  // rotations: n_b(1, 2) = h, n_b(2, 1) = -h
+      const double hb = h[b];
+      for (int i = 0; i < 3; ++i) t(i, 0) = 0.0, t(i, 1) = R(2, i) * -hb, t(i, 2) = R(1, i) * hb;
+    }
+    out.block<3, 3>(0, 3 * b) = t * R;
   }
   return out;
 }
@@ -96,16 +100,16 @@ Eigen::MatrixXd to_global_rows(const Eigen::Matrix3d& R, const Rows& n) {
 }  // namespace
 
 Eigen::MatrixXd Frame3d::interpolation(double xi) const {
-  return to_global_rows(rotation_, local_rows(1 - xi, xi, beam::hermite(xi, length_)));
+  return to_global_rows(rotation_, 1 - xi, xi, beam::hermite(xi, length_));
 }
 
 Eigen::MatrixXd Frame3d::interpolation_slope(double xi) const {
-  return to_global_rows(rotation_, local_rows(-1 / length_, 1 / length_, beam::hermite_slope(xi, length_)));
+  return to_global_rows(rotation_, -1 / length_, 1 / length_, beam::hermite_slope(xi, length_));
 }
 
 Eigen::MatrixXd Frame3d::interpolation_curvature(double xi) const {
   // The axial part is linear: no curvature.
-  return to_global_rows(rotation_, local_rows(0, 0, beam::hermite_curvature(xi, length_)));
+  return to_global_rows(rotation_, 0, 0, beam::hermite_curvature(xi, length_));
 }
 
 Eigen::VectorXd Frame3d::local_end_forces(const Eigen::VectorXd& u) const {

@@ -7,6 +7,7 @@
 
 #include "core/dof_map.hpp"
 #include "elements/beam2d.hpp"
+#include "elements/beam_matrices.hpp"
 #include "elements/frame3d.hpp"
 #include "solvers/modal_solver.hpp"
 #include "solvers/static_solver.hpp"
@@ -174,6 +175,50 @@ TEST_CASE("frame3d matrices are symmetric and consistent mass sums to the member
     r[k] = r[6 + k] = 1;
     CHECK_THAT(r.dot(M * r), WithinRel(mass, 1e-12));
     CHECK((K * r).norm() < 1e-12 * K.norm());
+  }
+}
+
+// The interpolation rows R' n T skip the zero terms of R' n (elements/frame3d.cpp): they must
+// equal the dense product, block by block as Eigen forms it, to the last bit (a zero's sign
+// aside), on members that are level, inclined and skewed about their axis.
+TEST_CASE("frame3d interpolation rows equal the dense product R' n T") {
+  const BeamProperties p = props();
+  const std::vector<std::pair<Vec3, Vec3>> members{{{2.0, 0, 0}, {0, 0, 1}},
+                                                   {{1.2, 0.5, 0.3}, {0, 0, 1}},
+                                                   {{0.1, -0.7, 2.3}, {0.6, 0.8, 0.1}},
+                                                   {{0, 1.5, 0}, {0, 0, 1}}};
+  for (const auto& [end, up] : members) {
+    const Frame3d e("e", 0, 1, {0, 0, 0}, end, up, p);
+    const Eigen::Matrix3d& R = e.rotation();
+    const double L = e.length();
+    for (int k = 0; k <= 20; ++k) {
+      const double xi = k / 20.0;
+      for (int order = 0; order < 3; ++order) {
+        const Eigen::Vector4d h = order == 0   ? beam::hermite(xi, L)
+                                  : order == 1 ? beam::hermite_slope(xi, L)
+                                               : beam::hermite_curvature(xi, L);
+        const double a0 = order == 0 ? 1 - xi : order == 1 ? -1 / L : 0.0;
+        const double a6 = order == 0 ? xi : order == 1 ? 1 / L : 0.0;
+        Eigen::Matrix<double, 3, 12> n = Eigen::Matrix<double, 3, 12>::Zero();
+        n(0, 0) = a0, n(0, 6) = a6;
+        n(1, 1) = h[0], n(1, 5) = h[1], n(1, 7) = h[2], n(1, 11) = h[3];
+        n(2, 2) = h[0], n(2, 4) = -h[1], n(2, 8) = h[2], n(2, 10) = -h[3];
+        Eigen::Matrix<double, 3, 12> dense;
+        for (int b = 0; b < 4; ++b) {
+          const Eigen::Matrix3d block = R.transpose() * n.block<3, 3>(0, 3 * b) * R;
+          dense.block<3, 3>(0, 3 * b) = block;
+        }
+        const Eigen::MatrixXd rows = order == 0   ? e.interpolation(xi)
+                                     : order == 1 ? e.interpolation_slope(xi)
+                                                  : e.interpolation_curvature(xi);
+        REQUIRE(rows.rows() == 3);
+        REQUIRE(rows.cols() == 12);
+        int differ = 0;
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 12; ++j) differ += rows(i, j) != dense(i, j);  // == holds for -0 against +0
+        CHECK(differ == 0);
+      }
+    }
   }
 }
 

@@ -4,6 +4,7 @@ add_library(trestle_vbi SHARED
   bilinear_quarter_car.cpp
   bridge_dafs.cpp
   coupled_solver.cpp
+  bridge_subsystem.cpp
   coupling_scheme.cpp
   deck_passage.cpp
   direct_bridge.cpp

@@ -19,6 +19,8 @@ namespace trestle::vbi {
 
 struct Contact;
 
+enum class ContactRow { shape, slope, curvature, obs };
+
 class BridgeSubsystem {
  public:
   virtual ~BridgeSubsystem() = default;
@@ -32,6 +34,14 @@ class BridgeSubsystem {
 
   // sum_i w_i x(eq_i): the physical value along a row of a vector of unknowns.
   virtual double row_value(const std::vector<int>& eq, const std::vector<double>& w, const Eigen::VectorXd& x) const = 0;
+  // Called once a contact's rows are set for the step (shape, slope and curvature, with obs =
+  // shape), and again by prepare_obs when obs = shape + a_slope slope + a_curvature curvature:
+  // a bridge may keep them in its unknowns in the contact's bridge_* rows, which contact_value
+  // and the contact methods below then read. Default: none.
+  virtual void prepare_rows(Contact& /*c*/) const {}
+  virtual void prepare_obs(Contact& /*c*/, double /*a_slope*/, double /*a_curvature*/) const {}
+  // One of a contact's rows along x (unknowns): row_value of that row by default.
+  virtual double contact_value(const Contact& c, ContactRow row, const Eigen::VectorXd& x) const;
   // f -= scale N' P for the contact's shape row N, in unknowns.
   virtual void subtract_contact_load(const Contact& c, double scale, double P, Eigen::VectorXd& f) const = 0;
   // The free-DOF loads of `load` (full numbering) in unknowns; f is resized.

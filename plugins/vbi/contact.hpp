@@ -24,6 +24,10 @@ struct Contact : DeckPointRows {  // shape, slope, curvature: the deck point und
   DeckPoint point;  // the deck point under the wheel, for the members' end forces
   // P depends on the deck through obs . a_bridge (n plus the convective slope and curvature terms).
   std::vector<double> obs;
+  // The rows in the bridge's own unknowns, made once a step by BridgeSubsystem::prepare_rows
+  // (a modal bridge: sum_i w_i phi(eq_i, :)', so that each use is one short dot); empty for a
+  // bridge that reads the rows themselves.
+  Eigen::VectorXd bridge_shape, bridge_slope, bridge_curvature, bridge_obs;
   double rate = 0;         // d position / dt, m/s
   double rate_change = 0;  // d2 position / dt2, m/s^2
   double force = 0;        // P, N

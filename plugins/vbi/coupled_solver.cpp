@@ -99,7 +99,7 @@ const DynamicState& CoupledRun::vehicle_state(std::size_t v) const {
 
 double CoupledRun::deck_displacement(std::size_t k) const {
   const Contact& c = contacts_[k];
-  const double z = bridge_->row_value(c.eq, c.shape, bridge_->integrator().state().u);
+  const double z = bridge_->contact_value(c, ContactRow::shape, bridge_->integrator().state().u);
   return k < static_now_.size() ? z + static_now_[k] : z;
 }
 
@@ -117,6 +117,7 @@ void CoupledRun::update_kinematics(double t) {
     deck_point_rows(map_, c.point, c);
     bridge_->equations().to_local(c);
     c.obs = c.shape;
+    bridge_->prepare_rows(c);
   }
 }
 
@@ -141,24 +142,27 @@ void CoupledRun::contact_predictions(std::vector<double>& P_hat, std::vector<dou
           break;
         }
         const double s2 = c.rate * c.rate;
-        P_hat[k] = c.W + c.mass * (2 * c.rate * bridge_->row_value(c.eq, c.slope, vb) +
-                                   s2 * bridge_->row_value(c.eq, c.curvature, ub) +
-                                   c.rate_change * bridge_->row_value(c.eq, c.slope, ub));
+        P_hat[k] = c.W + c.mass * (2 * c.rate * bridge_->contact_value(c, ContactRow::slope, vb) +
+                                   s2 * bridge_->contact_value(c, ContactRow::curvature, ub) +
+                                   c.rate_change * bridge_->contact_value(c, ContactRow::slope, ub));
         s[k] = c.mass;
         for (std::size_t i = 0; i < c.eq.size(); ++i)
           c.obs[i] = c.shape[i] + 2 * c.rate * g * c.slope[i] + b * (s2 * c.curvature[i] + c.rate_change * c.slope[i]);
+        bridge_->prepare_obs(c, 2 * c.rate * g + b * c.rate_change, b * s2);
         break;
       }
       case ContactKind::tyre: {
         // The contact point moves along the deflected deck: dz_c/dt = N v + (ds/dt) N' u + dr/dt.
         const VehicleSubsystem& vi = *vehicles_[c.vehicle];
-        const double zc = bridge_->row_value(c.eq, c.shape, ub) + c.road;
-        const double vc = bridge_->row_value(c.eq, c.shape, vb) + c.rate * bridge_->row_value(c.eq, c.slope, ub) + c.road_rate;
+        const double zc = bridge_->contact_value(c, ContactRow::shape, ub) + c.road;
+        const double vc = bridge_->contact_value(c, ContactRow::shape, vb) +
+                          c.rate * bridge_->contact_value(c, ContactRow::slope, ub) + c.road_rate;
         P_hat[k] = c.W + c.kt * (zc - vi.predicted_u(c.dof)) + c.ct * (vc - vi.predicted_v(c.dof));
         s[k] = c.kt * b + c.ct * g;
         // P = P_hat + s (obs . a_b - a_w): the convective term adds ct ds/dt beta dt^2 N' a_b.
-        for (std::size_t i = 0; i < c.eq.size(); ++i)
-          c.obs[i] = c.shape[i] + (s[k] > 0 ? c.ct * c.rate * b / s[k] : 0.0) * c.slope[i];
+        const double a_slope = s[k] > 0 ? c.ct * c.rate * b / s[k] : 0.0;
+        for (std::size_t i = 0; i < c.eq.size(); ++i) c.obs[i] = c.shape[i] + a_slope * c.slope[i];
+        bridge_->prepare_obs(c, a_slope, 0.0);
         break;
       }
     }
@@ -222,7 +226,7 @@ void CoupledRun::initialize() {
   if (bridge_->corrects_statically())
     for (std::size_t k = 0; k < contacts_.size(); ++k)
       static_now_[k] = dot(contacts_[k], u_b) -
-                       bridge_->row_value(contacts_[k].eq, contacts_[k].shape, bridge_->integrator().state().u);
+                       bridge_->contact_value(contacts_[k], ContactRow::shape, bridge_->integrator().state().u);
   for (std::size_t v = 0; v < vehicles_.size(); ++v) vehicles_[v]->initialize(settings_.t0, u_v[v], contacts_);
   for (Contact& c : contacts_) c.in_contact = c.force > 0 || c.kind != ContactKind::tyre;
 }

@@ -17,7 +17,7 @@ void StaticCorrection::add(std::span<const double> P, std::vector<double>& y) co
 void deck_acceleration(const BridgeSubsystem& bridge, const std::vector<Contact>& contacts, const Eigen::VectorXd& a,
                        std::vector<double>& y) {
   y.resize(contacts.size());
-  for (std::size_t k = 0; k < contacts.size(); ++k) y[k] = bridge.row_value(contacts[k].eq, contacts[k].obs, a);
+  for (std::size_t k = 0; k < contacts.size(); ++k) y[k] = bridge.contact_value(contacts[k], ContactRow::obs, a);
 }
 
 }  // namespace trestle::vbi

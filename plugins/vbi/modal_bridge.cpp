@@ -71,8 +71,41 @@ double ModalBridge::row_value(const std::vector<int>& eq, const std::vector<doub
   return s;
 }
 
+void ModalBridge::prepare_rows(Contact& c) const {
+  modal_row(c.eq, c.shape, c.bridge_shape);
+  modal_row(c.eq, c.slope, c.bridge_slope);
+  if (c.kind == ContactKind::rigid)  // only a moving mass reads its curvature
+    modal_row(c.eq, c.curvature, c.bridge_curvature);
+  else
+    c.bridge_curvature.resize(0);
+  c.bridge_obs = c.bridge_shape;  // obs starts as the shape (CoupledRun::update_kinematics)
+}
+
+void ModalBridge::prepare_obs(Contact& c, double a_slope, double a_curvature) const {
+  c.bridge_obs = c.bridge_shape + a_slope * c.bridge_slope;
+  if (a_curvature != 0) c.bridge_obs += a_curvature * c.bridge_curvature;
+}
+
+const Eigen::VectorXd& ModalBridge::contact_row(const Contact& c, ContactRow which, Eigen::VectorXd& row) const {
+  const Eigen::VectorXd& kept = which == ContactRow::shape       ? c.bridge_shape
+                                : which == ContactRow::slope     ? c.bridge_slope
+                                : which == ContactRow::curvature ? c.bridge_curvature
+                                                                 : c.bridge_obs;
+  if (kept.size() == phi_.cols()) return kept;
+  const std::vector<double>& w = which == ContactRow::shape       ? c.shape
+                                 : which == ContactRow::slope     ? c.slope
+                                 : which == ContactRow::curvature ? c.curvature
+                                                                  : c.obs;
+  modal_row(c.eq, w, row);
+  return row;
+}
+
+double ModalBridge::contact_value(const Contact& c, ContactRow row, const Eigen::VectorXd& x) const {
+  return contact_row(c, row, row_).dot(x);
+}
+
 void ModalBridge::subtract_contact_load(const Contact& c, double scale, double P, Eigen::VectorXd& f) const {
-  for (std::size_t i = 0; i < c.eq.size(); ++i) f -= (scale * c.shape[i] * P) * rows_.col(c.eq[i]);
+  f -= (scale * P) * contact_row(c, ContactRow::shape, row_);
 }
 
 void ModalBridge::other_load(const SparseLoad& load, Eigen::VectorXd& f) const {
@@ -95,10 +128,8 @@ void ModalBridge::contact_flexibility(const std::vector<Contact>& contacts, long
   Eigen::MatrixXd Psi(phi_.cols(), nc), Z(phi_.cols(), nc);
   for (Eigen::Index k = 0; k < nc; ++k) {
     const Contact& c = contacts[static_cast<std::size_t>(k)];
-    modal_row(c.eq, c.obs, row_);
-    Psi.col(k) = row_;
-    modal_row(c.eq, c.shape, row_);
-    system_->solve_effective(row_, z_);
+    Psi.col(k) = contact_row(c, ContactRow::obs, row_);
+    system_->solve_effective(contact_row(c, ContactRow::shape, row_), z_);
     Z.col(k) = z_;
   }
   G.noalias() = Psi.transpose() * Z;
@@ -117,8 +148,7 @@ void ModalBridge::contact_responses(const std::vector<Contact>& contacts, long /
                                     std::vector<Eigen::VectorXd>& r) {
   r.resize(contacts.size());
   for (std::size_t k = 0; k < contacts.size(); ++k) {
-    modal_row(contacts[k].eq, contacts[k].shape, row_);
-    system_->solve_effective(row_, r[k]);
+    system_->solve_effective(contact_row(contacts[k], ContactRow::shape, row_), r[k]);
   }
 }
 

@@ -38,6 +38,10 @@ class ModalBridge final : public BridgeSubsystem {
   const SparseMatrix& stiffness() const override { return op_->K; }
 
   double row_value(const std::vector<int>& eq, const std::vector<double>& w, const Eigen::VectorXd& x) const override;
+  // The contacts' rows in modal coordinates, once a step: each later use is a dot of n_modes.
+  void prepare_rows(Contact& c) const override;
+  void prepare_obs(Contact& c, double a_slope, double a_curvature) const override;
+  double contact_value(const Contact& c, ContactRow row, const Eigen::VectorXd& x) const override;
   void subtract_contact_load(const Contact& c, double scale, double P, Eigen::VectorXd& f) const override;
   void other_load(const SparseLoad& load, Eigen::VectorXd& f) const override;
   void solve_effective(const Eigen::VectorXd& b, Eigen::VectorXd& x) override;
@@ -68,6 +72,8 @@ class ModalBridge final : public BridgeSubsystem {
   class View;
   // The modal row sum_i w_i phi(eq_i, :)'.
   void modal_row(const std::vector<int>& eq, const std::vector<double>& w, Eigen::VectorXd& row) const;
+  // A contact's modal row (prepare_rows'), or, for a contact not prepared, `row` made here.
+  const Eigen::VectorXd& contact_row(const Contact& c, ContactRow which, Eigen::VectorXd& row) const;
 
   std::shared_ptr<const ModalOperator> op_;
   const Eigen::MatrixXd& phi_;   // op_->phi

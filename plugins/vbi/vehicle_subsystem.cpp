@@ -2,6 +2,7 @@
 
 #include <Eigen/LU>
 #include <algorithm>
+#include <cstring>
 
 #include "core/model.hpp"
 #include "plugins/vbi/contact_set.hpp"
@@ -80,6 +81,10 @@ class LinearVehicle final : public VehicleSubsystem {
   // forces()'s workspaces, kept to reuse their storage
   Eigen::MatrixXd A_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+  // The matrix lu_ factors: within a step A_ is the same at every iteration (s is the step's
+  // and the set of wheels in contact rarely changes), so it is factored again only when it
+  // differs, bit for bit.
+  Eigen::MatrixXd A_factored_;
   Eigen::VectorXd r_, Pv_, a_;
   ContactSet set_;
 };
@@ -109,7 +114,12 @@ bool LinearVehicle::forces(const std::vector<Contact>& contacts, const std::vect
         if (set_.active(static_cast<std::size_t>(j)))
           A_(i, j) += s[k] * w_ * A_inv_(c.dof, contacts[own[static_cast<std::size_t>(j)]].dof);
     }
-    Pv_ = lu_.compute(A_).solve(r_);
+    if (A_factored_.rows() != nw || A_factored_.cols() != nw ||
+        std::memcmp(A_.data(), A_factored_.data(), sizeof(double) * static_cast<std::size_t>(A_.size())) != 0) {
+      lu_.compute(A_);
+      A_factored_ = A_;
+    }
+    Pv_ = lu_.solve(r_);
     for (Eigen::Index i = 0; i < nw; ++i) P[own[static_cast<std::size_t>(i)]] = std::max(0.0, Pv_[i]);
     bool changed = false;
     for (Eigen::Index i = 0; i < nw; ++i) {

@@ -17,8 +17,9 @@
 // vehicle types and coupling schemes) changes layout or virtual functions. 4: Registries gained
 // the output writers, the integrator presets and the extension registries (coupling schemes).
 // 5: Registries gained the commands. 6: Registries gained the result writers, OutputWriter
-// reports_status().
-#define TRESTLE_PLUGIN_ABI_VERSION 6
+// reports_status(). 7: the VBI Contact gained its rows in the bridge's unknowns, and
+// BridgeSubsystem prepare_rows, prepare_obs and contact_value (what a coupling scheme sees).
+#define TRESTLE_PLUGIN_ABI_VERSION 7
 
 #define TRESTLE_PLUGIN_EXPORT extern "C" __attribute__((visibility("default")))
 

@@ -125,6 +125,9 @@ if(TRESTLE_HAVE_MPI)
                    ${CMAKE_CURRENT_BINARY_DIR}/study_ranks ${MPIEXEC_EXECUTABLE})
 endif()
 # One bridge operator shared by a study's crossings and threads.
+# The DAF's static crawl by position, and the crawls a study's cases share.
+trestle_test(test_static_crawls)
+target_link_libraries(test_static_crawls PRIVATE trestle::vbi)
 trestle_test(test_shared_bridge)
 target_sources(test_shared_bridge PRIVATE ${PROJECT_SOURCE_DIR}/apps/trestle/study_runner.cpp
   ${PROJECT_SOURCE_DIR}/apps/trestle/study_results.cpp ${PROJECT_SOURCE_DIR}/apps/trestle/study_tables.cpp)

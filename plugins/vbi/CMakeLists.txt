@@ -27,6 +27,7 @@ add_library(trestle_vbi SHARED
   run_names.cpp
   shared_bridge.cpp
   speed_profile.cpp
+  static_crawls.cpp
   static_responses.cpp
   static_vehicles.cpp
   time_step_check.cpp

@@ -11,12 +11,14 @@ bool has_static_counterpart(const RecorderSpec& r) {
 
 std::vector<RunSummary::Daf> bridge_dafs(const Deck& deck, const DofMap& map, const VbiProblem& problem,
                                          const std::vector<std::unique_ptr<HistoryRecorder>>& recorders,
-                                         std::pair<double, double> window) {
+                                         std::pair<double, double> window, StaticCrawls* crawls) {
   std::vector<ChannelValue> channels;
+  std::vector<const RecorderSpec*> specs;
   std::vector<std::pair<const HistoryRecorder*, std::size_t>> where;
   for (std::size_t i = 0; i < deck.recorders.size(); ++i) {
     if (!has_static_counterpart(deck.recorders[i])) continue;
     const HistoryRecorder& h = *recorders[i];
+    specs.push_back(&deck.recorders[i]);
     for (std::size_t k = 0; k < h.channels().size(); ++k) {
       channels.push_back(h.channels()[k].value);
       where.emplace_back(&h, k);
@@ -24,8 +26,11 @@ std::vector<RunSummary::Daf> bridge_dafs(const Deck& deck, const DofMap& map, co
   }
   std::vector<RunSummary::Daf> out;
   if (channels.empty()) return out;
-  const std::vector<double> statics =
-      crawl_static_peaks(*deck.model, map, problem, window, problem.coupling.static_samples, channels);
+  const int samples = problem.coupling.static_samples;
+  auto crawl = [&] { return crawl_static_peaks(*deck.model, map, problem, window, samples, channels); };
+  std::optional<CrawlKey> key;
+  if (crawls) key = crawl_key(*deck.model, map, problem, specs, window, samples);
+  const std::vector<double> statics = key ? crawls->peaks(std::move(*key), crawl) : crawl();
   for (std::size_t i = 0; i < channels.size(); ++i) {
     const auto& [h, k] = where[i];
     const Peak& p = h->peaks()[k];

@@ -10,14 +10,16 @@
 
 #include "io/deck.hpp"
 #include "io/recorders.hpp"
+#include "plugins/vbi/static_crawls.hpp"
 #include "plugins/vbi/vbi_results.hpp"
 
 namespace trestle::vbi {
 
 // recorders: make_recorders(deck, ...), in deck order, after the run (their peaks over `window`).
+// crawls: a study's shared crawls (the same values, computed once), or none.
 std::vector<RunSummary::Daf> bridge_dafs(const Deck& deck, const DofMap& map, const VbiProblem& problem,
                                          const std::vector<std::unique_ptr<HistoryRecorder>>& recorders,
-                                         std::pair<double, double> window);
+                                         std::pair<double, double> window, StaticCrawls* crawls = nullptr);
 
 // Whether a deck recorder's channels have a static counterpart (and so a DAF).
 bool has_static_counterpart(const RecorderSpec& r);

@@ -1,5 +1,6 @@
 #include "plugins/vbi/static_responses.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/assembly.hpp"
@@ -63,21 +64,15 @@ std::size_t add_static_wheel_loads(const DofMap& map, const VbiProblem& problem,
   return on_deck;
 }
 
-std::vector<double> crawl_static_peaks(const Model& model, const DofMap& map, const VbiProblem& problem,
-                                       std::pair<double, double> window, int samples,
-                                       const std::vector<ChannelValue>& channels) {
-  StaticResponses statics(model, map);
-  const TransientLoads other(model, map, CouplingSettings::gravity);
-  SparseLoad load;
-  // The static solution at time t: the deck's own loads at t, and every wheel on the deck
-  // pressing with its static load where the run puts it at t.
-  auto static_at = [&](double t) -> const ResponseView& {
-    other.evaluate(t, load);
-    add_static_wheel_loads(map, problem, [&](std::size_t v) { return problem.vehicles[v].travelled(t); }, load);
-    return statics.solve(load, t);
-  };
-  const auto [t0, t1] = window;
-  const auto instant = [&, t0 = t0, t1 = t1](int j) { return samples > 1 ? t0 + (t1 - t0) * j / (samples - 1) : t0; };
+namespace {
+
+// For each channel, the value of largest magnitude (with its sign) of static_at(x) over
+// [x0, x1] (x a time or a travelled distance): `samples` even steps, then golden-section search
+// between the samples around every local extreme of |value|.
+std::vector<double> crawl_peaks(double x0, double x1, int samples,
+                                const std::function<const ResponseView&(double)>& static_at,
+                                const std::vector<ChannelValue>& channels) {
+  const auto instant = [&](int j) { return samples > 1 ? x0 + (x1 - x0) * j / (samples - 1) : x0; };
   const std::size_t n = channels.size();
   std::vector<std::vector<double>> sampled(n, std::vector<double>(static_cast<std::size_t>(samples), 0.0));
   for (int j = 0; j < samples; ++j) {
@@ -109,6 +104,58 @@ std::vector<double> crawl_static_peaks(const Model& model, const DofMap& map, co
     }
   }
   return peak;
+}
+
+}  // namespace
+
+std::optional<std::pair<double, double>> crawl_distances(const Model& model, const DofMap& map, const VbiProblem& problem,
+                                                         std::pair<double, double> window) {
+  if (problem.vehicles.size() != 1) return std::nullopt;
+  const TransientLoads other(model, map, CouplingSettings::gravity);
+  std::vector<int> loaded;
+  other.add_loaded_equations(loaded);
+  if (!loaded.empty() || other.has_moving_masses()) return std::nullopt;  // the deck's own loads vary in time
+  const VehiclePlacement& p = problem.vehicles.front();
+  // A wheel k is on its lane's [0, length] (Lane::locate: off it, no deck point) only while the
+  // centre of mass has travelled between -x_k and length - x_k, forward or backward.
+  double first = 0, last = 0;
+  for (std::size_t k = 0; k < p.model->n_wheels(); ++k) {
+    const double x = p.model->wheel(k).x, length = p.wheel_lanes[k]->length();
+    first = k == 0 ? -x : std::min(first, -x);
+    last = k == 0 ? length - x : std::max(last, length - x);
+  }
+  // The distance never decreases (speed_profile.hpp), so [t0, t1] visits [d(t0), d(t1)].
+  const double d0 = std::max(p.travelled(window.first), first), d1 = std::min(p.travelled(window.second), last);
+  if (!(d1 > d0)) return std::nullopt;
+  return std::pair{d0, d1};
+}
+
+std::vector<double> crawl_static_peaks(const Model& model, const DofMap& map, const VbiProblem& problem,
+                                       std::pair<double, double> window, int samples,
+                                       const std::vector<ChannelValue>& channels) {
+  StaticResponses statics(model, map);
+  SparseLoad load;
+  // One vehicle on a deck without loads of its own: the static solution depends only on where
+  // the vehicle is, so the crawl goes by travelled distance over the part of the window with a
+  // wheel on the deck. That part is the same at every speed when the window holds the whole
+  // passage, so the crawl (and its peaks) is too, and a study can reuse it (static_crawls.hpp).
+  if (const auto distances = crawl_distances(model, map, problem, window)) {
+    auto static_at = [&](double d) -> const ResponseView& {
+      load.clear();
+      add_static_wheel_loads(map, problem, [d](std::size_t) { return d; }, load);
+      return statics.solve(load, 0);
+    };
+    return crawl_peaks(distances->first, distances->second, samples, static_at, channels);
+  }
+  const TransientLoads other(model, map, CouplingSettings::gravity);
+  // The static solution at time t: the deck's own loads at t, and every wheel on the deck
+  // pressing with its static load where the run puts it at t.
+  auto static_at = [&](double t) -> const ResponseView& {
+    other.evaluate(t, load);
+    add_static_wheel_loads(map, problem, [&](std::size_t v) { return problem.vehicles[v].travelled(t); }, load);
+    return statics.solve(load, t);
+  };
+  return crawl_peaks(window.first, window.second, samples, static_at, channels);
 }
 
 }  // namespace trestle::vbi

@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -50,9 +51,17 @@ std::size_t add_static_wheel_loads(const DofMap& map, const VbiProblem& problem,
 // For each channel, the static value of largest magnitude (with its sign) while the vehicles
 // crawl along their paths over [t0, t1]: their static wheel loads where the run puts them, with
 // the deck's own loads of the same instant, at `samples` instants and then refined by
-// golden-section search between the samples around every local extreme of |value|.
+// golden-section search between the samples around every local extreme of |value|. With one
+// vehicle and no loads of the deck's own, the samples are `samples` travelled distances over
+// crawl_distances() instead: the same peak, found independently of the speed.
 std::vector<double> crawl_static_peaks(const Model& model, const DofMap& map, const VbiProblem& problem,
                                        std::pair<double, double> window, int samples,
                                        const std::vector<ChannelValue>& channels);
+
+// The travelled distances of the centre of mass the crawl over `window` samples when it can go
+// by position: one vehicle, a deck without loads of its own (none in time, no moving masses),
+// and the part of the window with a wheel on its lane. nullopt: the crawl goes by time.
+std::optional<std::pair<double, double>> crawl_distances(const Model& model, const DofMap& map, const VbiProblem& problem,
+                                                         std::pair<double, double> window);
 
 }  // namespace trestle::vbi

@@ -54,7 +54,8 @@ class CoupledAnalysis final : public Analysis {
   explicit CoupledAnalysis(const AnalysisSetup& setup)
       : deck_(setup.deck), map_(setup.map), settings_(setup.settings),
         problem_(*deck_.model->find_extension<VbiProblem>()),
-        bridges_(setup.cache ? &setup.cache->get<SharedBridges>() : nullptr), events_(run_),
+        bridges_(setup.cache ? &setup.cache->get<SharedBridges>() : nullptr),
+        crawls_(setup.cache ? &setup.cache->get<StaticCrawls>() : nullptr), events_(run_),
         summary_([this](const ResultSet& results) {
           return vbi::write_summary(results, summary(results.status()), *run_, histories());
         }) {
@@ -107,7 +108,7 @@ class CoupledAnalysis final : public Analysis {
   // DAF of every recorded bridge response with a static counterpart, each against its own
   // quasi-static crawl over the peak window (a run stopped early has none).
   void after_run(bool complete) override {
-    if (complete) dafs_ = bridge_dafs(deck_, map_, problem_, recorders_, window_);
+    if (complete) dafs_ = bridge_dafs(deck_, map_, problem_, recorders_, window_, crawls_);
   }
 
   void report(bool complete, const std::string& status) const override {
@@ -166,7 +167,7 @@ class CoupledAnalysis final : public Analysis {
   bool has_amplifications() const override { return true; }
   std::vector<Amplification> amplifications() const override { return dafs_; }
   std::vector<Amplification> amplifications_over(std::pair<double, double> window) const override {
-    return bridge_dafs(deck_, map_, problem_, recorders_, window);
+    return bridge_dafs(deck_, map_, problem_, recorders_, window, crawls_);
   }
 
  private:
@@ -187,6 +188,7 @@ class CoupledAnalysis final : public Analysis {
   const TransientSettings& settings_;
   const VbiProblem& problem_;
   SharedBridges* bridges_;
+  StaticCrawls* crawls_;  // the study's, shared by its cases (static_crawls.hpp), or none
   std::vector<std::unique_ptr<HistoryRecorder>> recorders_;
   std::vector<std::unique_ptr<RunHistory>> run_histories_;
   std::vector<std::unique_ptr<OutputWriter>> deck_writers_;

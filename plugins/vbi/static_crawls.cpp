@@ -27,7 +27,7 @@ std::optional<CrawlKey> crawl_key(const Model& model, const DofMap& map, const V
                                   int samples) {
   CrawlKey key;
   for (const RecorderSpec* r : recorders) {
-    if (r->type != "node_history" || r->quantity != "displacement") return std::nullopt;
+    if (r->type != RecorderType::node_history || r->quantity != RecordedQuantity::displacement) return std::nullopt;
     for (Dof d : r->dofs) key.channel_eqs.push_back(map.equation(r->node, d));
   }
   const auto distances = crawl_distances(model, map, problem, window);

@@ -361,7 +361,7 @@ int shared_bridge(const Registries& reg, int n) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run_benchmarks(int argc, char** argv) {
   // Any other argument (--help included) is a mistake: say what there is rather than run it all.
   const std::string mode = argc > 1 ? argv[1] : "";
   if (!(mode.empty() || mode == "--lab" || mode == "--rough" || mode == "--shared" || mode == "--modal" ||
@@ -450,4 +450,15 @@ int main(int argc, char** argv) {
               1e3 * (lab_all.cpu - lab_none.cpu) / 4501);
   rough_roads(reg, 3);
   return modal_bridge(reg);
+}
+
+// A deck that cannot be read (run from outside the source root) or a run that fails ends the
+// program with its message, not an abort.
+int main(int argc, char** argv) {
+  try {
+    return run_benchmarks(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_vbi: %s\n", e.what());
+    return 1;
+  }
 }

@@ -1,5 +1,5 @@
 # io reads decks (core only) and writes results; the result writers know the solvers' result types.
-add_library(trestle_io SHARED analysis.cpp atomic_file.cpp csv_writer.cpp deck_reader.cpp integrator_attributes.cpp complete_run.cpp output_writer.cpp recorders.cpp reports.cpp result_files.cpp result_set.cpp run_folder.cpp schema_doc.cpp
+add_library(trestle_io SHARED analysis.cpp atomic_file.cpp csv_writer.cpp deck_reader.cpp deck_schema.cpp integrator_attributes.cpp complete_run.cpp output_writer.cpp recorders.cpp reports.cpp result_files.cpp result_set.cpp run_folder.cpp schema_doc.cpp
   progress_meter.cpp source_text.cpp study.cpp study_sampling.cpp study_schema.cpp study_statistics.cpp study_values_check.cpp svg_plot.cpp
   transient_setup.cpp)
 add_library(trestle::io ALIAS trestle_io)

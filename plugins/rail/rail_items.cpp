@@ -45,14 +45,14 @@ const FieldBinding<Train>& train_binding() {
 void build_train(const ItemInput& in, Model& model) {
   auto& lib = model.extension<RailTrains>();
   Train t = train_binding().read(in.params);
-  if (lib.trains.count(t.id)) throw InputError(in.params.where("id"), "duplicate train id '" + t.id + "'");
+  if (lib.trains.count(t.id)) throw InputError(train_binding().where(in.params, &Train::id), "duplicate train id '" + t.id + "'");
   for (const ItemInput* a : in.children_named("axle")) {
     const TrainAxle axle = axle_binding().read(a->params);
     const double x = axle.x;
     if (!t.axles.empty() && x < t.axles.back().x)
-      throw InputError(a->params.where("x"), "axles are listed from the front: x = " + std::to_string(x) +
+      throw InputError(axle_binding().where(a->params, &TrainAxle::x), "axles are listed from the front: x = " + std::to_string(x) +
                                                  " m is ahead of the previous axle's " + std::to_string(t.axles.back().x) + " m");
-    if (t.axles.empty() && x != 0) throw InputError(a->params.where("x"), "the leading axle is at x = 0");
+    if (t.axles.empty() && x != 0) throw InputError(axle_binding().where(a->params, &TrainAxle::x), "the leading axle is at x = 0");
     t.axles.push_back(axle);
   }
   lib.order.push_back(t.id);
@@ -121,10 +121,12 @@ void build_rail_check(const ItemInput& in, Model& model) {
   auto& spec = model.extension<RailCheckSpec>();
   if (spec.given) throw InputError(in.where, "a deck has at most one <rail_check>");
   const auto& p = in.params;
-  const RailCheckInput r = rail_check_binding().read(p);
+  const auto& b = rail_check_binding();
+  const RailCheckInput r = b.read(p);
   spec.given = true;
   spec.where = in.where;
-  spec.lane = beam_line_lane(model, model.node_index(r.from, p.where("from")), model.node_index(r.to, p.where("to")), in.where);
+  spec.lane = beam_line_lane(model, model.node_index(r.from, b.where(p, &RailCheckInput::from)),
+                              model.node_index(r.to, b.where(p, &RailCheckInput::to)), in.where);
   spec.span = r.span ? *r.span : spec.lane->length();
   spec.bridge = r.bridge;
   spec.track = r.track;
@@ -133,26 +135,26 @@ void build_rail_check(const ItemInput& in, Model& model) {
   spec.v_min = r.v_min_kmh * kmh;
   spec.v_max = r.v_max_kmh * kmh;
   if (spec.v_max < spec.v_min)
-    throw InputError(p.where("v_max_kmh"), "v_max_kmh is below v_min_kmh (" + std::to_string(r.v_min_kmh) + ")");
+    throw InputError(b.where(p, &RailCheckInput::v_max_kmh), "v_max_kmh is below v_min_kmh (" + std::to_string(r.v_min_kmh) + ")");
   spec.dv = r.dv_kmh * kmh;
-  if ((spec.v_max - spec.v_min) / spec.dv > 1e6) throw InputError(p.where("dv_kmh"), "more than a million speeds; take a larger step");
+  if ((spec.v_max - spec.v_min) / spec.dv > 1e6) throw InputError(b.where(p, &RailCheckInput::dv_kmh), "more than a million speeds; take a larger step");
   spec.fine_dv = r.fine_dv_kmh * kmh;
   spec.fine_window = r.fine_window_kmh * kmh;
   if (spec.fine_dv > 0 && spec.fine_window / spec.fine_dv > 1e4)
-    throw InputError(p.where("fine_dv_kmh"), "more than 10^4 refined speeds per resonance; take a larger fine_dv_kmh");
+    throw InputError(b.where(p, &RailCheckInput::fine_dv_kmh), "more than 10^4 refined speeds per resonance; take a larger fine_dv_kmh");
   spec.hslm_a = r.hslm_a;
   spec.hslm_b_n = static_cast<int>(r.hslm_b_n);
   spec.hslm_b_d = r.hslm_b_d;
   if ((spec.hslm_b_n > 0) != (spec.hslm_b_d > 0))
-    throw InputError(p.where(spec.hslm_b_n > 0 ? "hslm_b_d" : "hslm_b_n"), "HSLM-B needs both hslm_b_n and hslm_b_d");
-  if (spec.hslm_b_n > 1000) throw InputError(p.where("hslm_b_n"), "HSLM-B has a few tens of forces, not " + std::to_string(spec.hslm_b_n));
+    throw InputError(spec.hslm_b_n > 0 ? b.where(p, &RailCheckInput::hslm_b_d) : b.where(p, &RailCheckInput::hslm_b_n), "HSLM-B needs both hslm_b_n and hslm_b_d");
+  if (spec.hslm_b_n > 1000) throw InputError(b.where(p, &RailCheckInput::hslm_b_n), "HSLM-B has a few tens of forces, not " + std::to_string(spec.hslm_b_n));
   std::istringstream ids(r.trains.value_or(std::string()));
   const auto& lib = model.extension<RailTrains>();
   for (std::string id; ids >> id;) {
     if (!lib.trains.count(id)) {
       std::string names;
       for (const auto& n : lib.order) names += (names.empty() ? "" : ", ") + n;
-      throw InputError(p.where("trains"), "no train '" + id + "' (defined: " + (names.empty() ? "none" : names) +
+      throw InputError(b.where(p, &RailCheckInput::trains), "no train '" + id + "' (defined: " + (names.empty() ? "none" : names) +
                                               "); define it with <train> in the model, before <analysis>");
     }
     spec.trains.push_back(id);

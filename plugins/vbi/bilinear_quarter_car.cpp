@@ -55,6 +55,30 @@ struct BilinearInput {
   std::optional<double> ks_beyond;
 };
 
+// The travels and the bump stop, which build_bilinear_quarter_car checks for presence.
+const FieldBinding<BilinearSpring>& spring_limits_binding() {
+  static const auto b = [] {
+    FieldBinding<BilinearSpring> limits("", "");
+    limits.real("compression_travel", &BilinearSpring::compression_travel, "m",
+                "Compression from the static ride height at which ks_beyond takes over.")
+        .optional()
+        .positive();
+    limits.real("rebound_travel", &BilinearSpring::rebound_travel, "m",
+                "Extension from the static ride height at which ks_beyond takes over.")
+        .optional()
+        .positive();
+    limits.real("bump_stop_gap", &BilinearSpring::bump_stop_gap, "m",
+                "Compression from the static ride height at which the bump stop touches.")
+        .optional()
+        .non_negative();
+    limits.real("bump_stop_k", &BilinearSpring::bump_stop_k, "N/m", "Bump stop stiffness, added to the spring's once it touches.")
+        .optional()
+        .positive();
+    return limits;
+  }();
+  return b;
+}
+
 const FieldBinding<BilinearInput>& bilinear_quarter_car_binding() {
   static const auto b = [] {
     using B = BilinearInput;
@@ -72,23 +96,7 @@ const FieldBinding<BilinearInput>& bilinear_quarter_car_binding() {
     s.real("ks_beyond", &B::ks_beyond, "N/m", "Suspension stiffness k2 past compression_travel or rebound_travel.")
         .optional()
         .positive();
-    FieldBinding<BilinearSpring> limits("", "");
-    limits.real("compression_travel", &BilinearSpring::compression_travel, "m",
-                "Compression from the static ride height at which ks_beyond takes over.")
-        .optional()
-        .positive();
-    limits.real("rebound_travel", &BilinearSpring::rebound_travel, "m",
-                "Extension from the static ride height at which ks_beyond takes over.")
-        .optional()
-        .positive();
-    limits.real("bump_stop_gap", &BilinearSpring::bump_stop_gap, "m",
-                "Compression from the static ride height at which the bump stop touches.")
-        .optional()
-        .non_negative();
-    limits.real("bump_stop_k", &BilinearSpring::bump_stop_k, "N/m", "Bump stop stiffness, added to the spring's once it touches.")
-        .optional()
-        .positive();
-    s.include(limits, [](B& in) -> BilinearSpring& { return in.spring; });
+    s.include(spring_limits_binding(), [](B& in) -> BilinearSpring& { return in.spring; });
     s.real("cs", &B::cs, "N*s/m", "Suspension damping.").defaults_to("0").non_negative();
     s.real("kt", &B::kt, "N/m", "Tyre stiffness.").positive();
     s.real("ct", &B::ct, "N*s/m", "Tyre damping.").defaults_to("0").non_negative();
@@ -100,14 +108,16 @@ const FieldBinding<BilinearInput>& bilinear_quarter_car_binding() {
 void build_bilinear_quarter_car(const ItemInput& in, Model& model) {
   const ParamValues& p = in.params;
   BilinearInput b = bilinear_quarter_car_binding().read(p);
-  const bool travel = p.given("compression_travel") || p.given("rebound_travel");
+  const auto& limits = spring_limits_binding();
+  const bool travel = limits.given(p, &BilinearSpring::compression_travel) || limits.given(p, &BilinearSpring::rebound_travel);
   if (travel != b.ks_beyond.has_value())
-    throw InputError(travel ? in.where : p.where("ks_beyond"),
+    throw InputError(travel ? in.where : bilinear_quarter_car_binding().where(p, &BilinearInput::ks_beyond),
                      travel ? "bilinear_quarter_car: a travel needs ks_beyond, the stiffness past it"
                             : "bilinear_quarter_car: ks_beyond needs compression_travel and/or rebound_travel");
-  if (p.given("bump_stop_gap") != p.given("bump_stop_k"))
+  const bool gap = limits.given(p, &BilinearSpring::bump_stop_gap);
+  if (gap != limits.given(p, &BilinearSpring::bump_stop_k))
     throw InputError(in.where, "bilinear_quarter_car: a bump stop needs both bump_stop_gap and bump_stop_k");
-  if (!travel && !p.given("bump_stop_gap"))
+  if (!travel && !gap)
     throw InputError(in.where, "bilinear_quarter_car: give compression_travel and/or rebound_travel (with ks_beyond), or a "
                                "bump stop; without them use quarter_car");
   BilinearSpring spring = b.spring;

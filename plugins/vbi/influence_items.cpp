@@ -49,11 +49,12 @@ void build_influence(const ItemInput& in, Model& model) {
   const VbiProblem& problem = model.extension<VbiProblem>();
   for (const ItemInput* l : in.children_named("line")) {
     const auto& p = l->params;
-    const LineInput line = line_binding().read(p);
+    const auto& b = line_binding();
+    const LineInput line = b.read(p);
     InfluenceLineSpec spec;
     spec.id = line.id;
     for (const auto& other : specs.lines)
-      if (other.id == spec.id) throw InputError(p.where("id"), "duplicate influence line id '" + spec.id + "'");
+      if (other.id == spec.id) throw InputError(b.where(p, &LineInput::id), "duplicate influence line id '" + spec.id + "'");
     spec.load = line.load;
     spec.step = line.step;
     spec.where = l->where;
@@ -71,7 +72,7 @@ void build_influence(const ItemInput& in, Model& model) {
       if (type == problem.vehicle_types.end()) {
         std::string names;
         for (const auto& [n, t] : problem.vehicle_types) names += ", " + n;
-        throw InputError(p.where("load"), "load is unit or a vehicle type; no vehicle type '" + spec.load + "' (defined: unit" +
+        throw InputError(b.where(p, &LineInput::load), "load is unit or a vehicle type; no vehicle type '" + spec.load + "' (defined: unit" +
                                               names + ")");
       }
       spec.train.model = type->second;
@@ -79,11 +80,11 @@ void build_influence(const ItemInput& in, Model& model) {
     spec.train.id = spec.id;
     place_on_lane(spec.train, line.lane, *l, model);
     if (line.surface) {
-      if (!line.lane.grillage) throw InputError(p.where("surface"), "an influence surface needs a grillage lane (grillage=...)");
-      if (spec.load != "unit") throw InputError(p.where("surface"), "an influence surface is of a unit load (load=\"unit\")");
+      if (!line.lane.grillage) throw InputError(b.where(p, &LineInput::surface), "an influence surface needs a grillage lane (grillage=...)");
+      if (spec.load != "unit") throw InputError(b.where(p, &LineInput::surface), "an influence surface is of a unit load (load=\"unit\")");
       spec.surface = true;
     }
-    if (line.lane.grillage) spec.grid = &model.deck_grid(*line.lane.grillage, p.where("grillage"));
+    if (line.lane.grillage) spec.grid = &model.deck_grid(*line.lane.grillage, lane_locator().where(p, &LaneInput::grillage));
     specs.lines.push_back(std::move(spec));
   }
 }

@@ -96,24 +96,25 @@ const FieldBinding<CoachTrainInput>& coach_train_binding() {
 
 void build_coach_train(const ItemInput& in, Model& model) {
   const auto& p = in.params;
-  const CoachTrainInput t = coach_train_binding().read(p);
+  const auto& b = coach_train_binding();
+  const CoachTrainInput t = b.read(p);
   const auto& coaches = model.extension<CoachTypes>().coaches;
   const auto coach = coaches.find(t.coach);
   if (coach == coaches.end()) {
     std::string names;
     for (const auto& [n, c] : coaches) names += (names.empty() ? "" : ", ") + n;
-    throw InputError(p.where("coach"), "no coach type '" + t.coach + "' defined before this train; coaches: " +
+    throw InputError(b.where(p, &CoachTrainInput::coach), "no coach type '" + t.coach + "' defined before this train; coaches: " +
                                            (names.empty() ? "(none)" : names));
   }
   const bool articulated = t.layout == TrainLayout::articulated;
   if (articulated && t.car_length)
-    throw InputError(p.where("car_length"), "an articulated train's cars are the coach's bogie_spacing apart: car_length does not apply");
+    throw InputError(b.where(p, &CoachTrainInput::car_length), "an articulated train's cars are the coach's bogie_spacing apart: car_length does not apply");
   if (!articulated && !t.car_length) throw InputError(in.where, "a coupled train needs car_length");
   VehicleSpec v;
   try {
     v = coach_train_spec(t.id, coach->second, static_cast<int>(t.cars), t.layout, t.car_length.value_or(0.0));
   } catch (const std::invalid_argument& e) {
-    throw InputError(t.car_length ? p.where("car_length") : in.where, e.what());
+    throw InputError(t.car_length ? b.where(p, &CoachTrainInput::car_length) : in.where, e.what());
   }
   add_vehicle_type(in, model, std::move(v));
 }

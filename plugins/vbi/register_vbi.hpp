@@ -39,6 +39,8 @@ struct LaneInput {
 };
 FieldBinding<LaneInput> lane_binding(const std::string& offset_doc);
 FieldBinding<LaneInput> direction_binding(const std::string& doc);
+// lane_binding's parameters, to find a lane attribute's location by member (the docs do not matter).
+const FieldBinding<LaneInput>& lane_locator();
 // Puts v (its model set) on `lane`, read from `in`; sets v's wheel lanes, tracks and direction.
 // Throws InputError at the attribute at fault, an offset that puts a wheel off the grillage
 // naming the offsets allowed.

@@ -21,9 +21,12 @@ void add_spectrum_params(FieldBinding<Options>& b, const char* n_min, const char
   b.integer("n_harmonics", &Options::n_harmonics, "Number of harmonics.").defaults_to("1000").at_least(1).at_most(1000000);
 }
 
-void check_band(const ItemInput& in, double n_min, double n_max) {
-  const auto& p = in.params;
-  if (!(n_max > n_min)) throw InputError(p.where(p.given("n_max") || !p.given("n_min") ? "n_max" : "n_min"), "n_max must exceed n_min");
+// `o` is the binding of the band's Options (included in the road kind's own binding).
+template <class Options>
+void check_band(const FieldBinding<Options>& o, const ParamValues& p, const Options& band) {
+  if (band.n_max > band.n_min) return;
+  const bool at_max = o.given(p, &Options::n_max) || !o.given(p, &Options::n_min);
+  throw InputError(at_max ? o.where(p, &Options::n_max) : o.where(p, &Options::n_min), "n_max must exceed n_min");
 }
 
 RoadType smooth() {
@@ -42,8 +45,7 @@ struct IsoInput {
   double track_width = 0, kappa = 1;
 };
 
-FieldBinding<IsoInput> iso_binding() {
-  FieldBinding<IsoInput> b("iso8608", "A random profile of an ISO 8608 road class, a sum of harmonics with seeded phases.");
+FieldBinding<IsoRoughnessOptions> iso_options_binding() {
   FieldBinding<IsoRoughnessOptions> o("", "");
   o.choice("class", &IsoRoughnessOptions::road_class,
            {{"A", 'A'}, {"B", 'B'}, {"C", 'C'}, {"D", 'D'}, {"E", 'E'}, {"F", 'F'}, {"G", 'G'}, {"H", 'H'}},
@@ -53,6 +55,11 @@ FieldBinding<IsoInput> iso_binding() {
   o.real("contact_length", &IsoRoughnessOptions::contact_length, "m",
          "Tyre-patch smoothing: the profile averaged over this length (0: none).")
       .defaults_to("0").non_negative();
+  return o;
+}
+
+FieldBinding<IsoInput> iso_binding(const FieldBinding<IsoRoughnessOptions>& o) {
+  FieldBinding<IsoInput> b("iso8608", "A random profile of an ISO 8608 road class, a sum of harmonics with seeded phases.");
   b.include(o, [](IsoInput& in) -> IsoRoughnessOptions& { return in.options; });
   b.choice("tracks", &IsoInput::tracks,
            {{"identical", TrackCorrelation::identical}, {"independent", TrackCorrelation::independent},
@@ -66,14 +73,16 @@ FieldBinding<IsoInput> iso_binding() {
 }
 
 RoadType iso8608() {
-  auto b = std::make_shared<FieldBinding<IsoInput>>(iso_binding());
-  return {std::make_shared<Schema>(b->schema()), [b](const ItemInput& in, const Model&) {
+  auto o = std::make_shared<FieldBinding<IsoRoughnessOptions>>(iso_options_binding());
+  auto b = std::make_shared<FieldBinding<IsoInput>>(iso_binding(*o));
+  return {std::make_shared<Schema>(b->schema()), [o, b](const ItemInput& in, const Model&) {
             const IsoInput r = b->read(in.params);
             if (r.tracks != TrackCorrelation::coherent)
-              for (const char* name : {"track_width", "kappa"})
-                if (in.params.given(name))
-                  throw InputError(in.params.where(name), std::string(name) + " applies to tracks=\"coherent\" only");
-            check_band(in, r.options.n_min, r.options.n_max);
+              for (double IsoInput::*coherent_only : {&IsoInput::track_width, &IsoInput::kappa})
+                if (b->given(in.params, coherent_only))
+                  throw InputError(b->where(in.params, coherent_only),
+                                   b->name_of(coherent_only) + " applies to tracks=\"coherent\" only");
+            check_band(*o, in.params, r.options);
             return iso_8608_profiles(r.options, r.tracks, r.track_width, r.kappa);
           }};
 }
@@ -95,8 +104,8 @@ RoadType csv(const std::string& tracks_reason) {
   s->refusals.push_back({"tracks", tracks_reason});
   return {s, [b](const ItemInput& in, const Model& model) {
             const CsvInput r = b->read(in.params);
-            // A bad file is reported at file=: the binding gives the value, the values where it was written.
-            const SourceLocation& where = in.params.where("file");
+            // A bad file is reported at file=, where the deck wrote it.
+            const SourceLocation where = b->where(in.params, &CsvInput::file);
             const std::string path = input_file_path(input_limits(model), in.where.file, r.file, where);
             try {
               return read_profile_csv(path, r.contact_length);
@@ -115,7 +124,8 @@ struct RailInput {
 
 RoadType rail(const char* name, RailSpectrum spectrum, const char* doc) {
   FieldBinding<RailInput> b(name, doc);
-  FieldBinding<RailIrregularityOptions> o("", "");
+  auto options = std::make_shared<FieldBinding<RailIrregularityOptions>>("", "");
+  FieldBinding<RailIrregularityOptions>& o = *options;
   if (spectrum == RailSpectrum::fra)
     o.integer("fra_class", &RailIrregularityOptions::fra_class, "FRA track class, 1 (worst) to 6 (best).")
         .defaults_to("6").at_least(1).at_most(6);
@@ -125,11 +135,11 @@ RoadType rail(const char* name, RailSpectrum spectrum, const char* doc) {
   b.choice("tracks", &RailInput::independent, {{"identical", false}, {"independent", true}}, "Left and right rails.")
       .defaults_to("identical");
   auto binding = std::make_shared<FieldBinding<RailInput>>(std::move(b));
-  return {std::make_shared<Schema>(binding->schema()), [binding, spectrum](const ItemInput& in, const Model&) {
+  return {std::make_shared<Schema>(binding->schema()), [options, binding, spectrum](const ItemInput& in, const Model&) {
             RailInput r;
             r.options.spectrum = spectrum;
             binding->fill(in.params, r);
-            check_band(in, r.options.n_min, r.options.n_max);
+            check_band(*options, in.params, r.options);
             TwoTrackProfile road;
             road.left = std::make_shared<HarmonicProfile>(rail_irregularity_harmonics(r.options, 0));
             road.right = r.independent ? std::make_shared<HarmonicProfile>(rail_irregularity_harmonics(r.options, 1)) : road.left;
@@ -181,7 +191,7 @@ void register_roads(Registries& registries, const std::string& origin) {
       }
     }
     if (!model.extension<VbiProblem>().roads.emplace(r.id, road).second)
-      throw InputError(p.where("id"), "duplicate road id '" + r.id + "'");
+      throw InputError(b.where(p, &RoadInput::id), "duplicate road id '" + r.id + "'");
   };
   registries.model_items.add("road", {s, build}, origin);
 }

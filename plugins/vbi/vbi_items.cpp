@@ -96,8 +96,14 @@ FieldBinding<LaneInput> direction_binding(const std::string& doc) {
   return b;
 }
 
+const FieldBinding<LaneInput>& lane_locator() {
+  static const auto b = lane_binding("");
+  return b;
+}
+
 void place_on_lane(VehiclePlacement& v, const LaneInput& lane_input, const ItemInput& in, const Model& model) {
   const auto& p = in.params;
+  const auto& b = lane_locator();
   const LaneInput& l = lane_input;
   v.backward = l.backward;
   const bool beam = l.from || l.to;
@@ -106,14 +112,16 @@ void place_on_lane(VehiclePlacement& v, const LaneInput& lane_input, const ItemI
   const auto& wheels = v.model->wheels();
   if (beam) {
     if (!l.from || !l.to) throw InputError(in.where, in.tag + " '" + v.id + "': a beam line needs from and to");
-    auto lane = beam_line_lane(model, model.node_index(*l.from, p.where("from")), model.node_index(*l.to, p.where("to")), in.where);
+    auto lane = beam_line_lane(model, model.node_index(*l.from, b.where(p, &LaneInput::from)),
+                               model.node_index(*l.to, b.where(p, &LaneInput::to)), in.where);
     v.wheel_lanes.assign(wheels.size(), lane);
   } else {
-    const DeckGrid& grid = model.deck_grid(*l.grillage, p.where("grillage"));
-    check_vehicle_offset(v, grid, l.offset, p.where("offset"), in.tag);
+    const DeckGrid& grid = model.deck_grid(*l.grillage, b.where(p, &LaneInput::grillage));
+    const SourceLocation offset_where = b.where(p, &LaneInput::offset);
+    check_vehicle_offset(v, grid, l.offset, offset_where, in.tag);
     for (const auto& w : wheels) {
       const double y = l.offset + (v.backward ? -w.y : w.y);
-      v.wheel_lanes.push_back(grillage_lane(model, grid, y, p.where("offset")));
+      v.wheel_lanes.push_back(grillage_lane(model, grid, y, offset_where));
     }
   }
   // Tracks are the road's: a wheel on the left of a backward vehicle runs on the right track.
@@ -163,26 +171,27 @@ const FieldBinding<VehicleInput>& vehicle_binding() {
 
 void build_vehicle(const ItemInput& in, Model& model) {
   const auto& p = in.params;
-  const VehicleInput input = vehicle_binding().read(p);
+  const auto& b = vehicle_binding();
+  const VehicleInput input = b.read(p);
   VbiProblem& prob = problem(model);
   VehiclePlacement v;
   v.id = input.id;
   v.where = in.where;
   for (const auto& other : prob.vehicles)
-    if (other.id == v.id) throw InputError(p.where("id"), "duplicate vehicle id '" + v.id + "'");
+    if (other.id == v.id) throw InputError(b.where(p, &VehicleInput::id), "duplicate vehicle id '" + v.id + "'");
   auto type = prob.vehicle_types.find(input.type);
   if (type == prob.vehicle_types.end()) {
     std::string names;
     for (const auto& [n, t] : prob.vehicle_types) names += (names.empty() ? "" : ", ") + n;
-    throw InputError(p.where("type"), "no vehicle type '" + input.type + "'; defined: " + (names.empty() ? "(none)" : names));
+    throw InputError(b.where(p, &VehicleInput::type), "no vehicle type '" + input.type + "'; defined: " + (names.empty() ? "(none)" : names));
   }
   v.model = type->second;
   if (const double added = input.added_mass; added != 0) {
     VehicleSpec spec = v.model->spec();
     if (spec.contact != ContactKind::tyre || spec.rail)
-      throw InputError(p.where("added_mass"), "added_mass needs a vehicle type with a body (not " + spec.template_name + ")");
+      throw InputError(b.where(p, &VehicleInput::added_mass), "added_mass needs a vehicle type with a body (not " + spec.template_name + ")");
     if (!(spec.body_mass + added > 0))
-      throw InputError(p.where("added_mass"), "added_mass " + std::to_string(added) + " kg leaves the body of '" +
+      throw InputError(b.where(p, &VehicleInput::added_mass), "added_mass " + std::to_string(added) + " kg leaves the body of '" +
                                                   spec.id + "' (" + std::to_string(spec.body_mass) + " kg) without mass");
     spec.body_mass += added;  // a point mass at the centre of mass adds no pitch or roll inertia
     v.model = v.model->with_spec(std::move(spec), CouplingSettings::gravity);  // keeps a derived vehicle's kind
@@ -191,15 +200,15 @@ void build_vehicle(const ItemInput& in, Model& model) {
   if (speed_points.empty()) {
     v.motion = SpeedProfile::constant_acceleration(input.speed, input.acceleration);
   } else {
-    if (p.given("acceleration"))
-      throw InputError(p.where("acceleration"), "vehicle '" + v.id + "': give either acceleration or <speed_point>s, not both");
+    if (b.given(p, &VehicleInput::acceleration))
+      throw InputError(b.where(p, &VehicleInput::acceleration), "vehicle '" + v.id + "': give either acceleration or <speed_point>s, not both");
     std::vector<std::pair<double, double>> points;
     double t_prev = 0;  // SpeedProfile checks the order too; here the error names the point
     for (const ItemInput* sp : speed_points) {
       const SpeedPoint point = speed_point_binding().read(sp->params);
       const double t = point.t;
       if (!(t > t_prev))
-        throw InputError(sp->params.where("t"), "speed points must come at increasing times (t = " + seconds(t) +
+        throw InputError(speed_point_binding().where(sp->params, &SpeedPoint::t), "speed points must come at increasing times (t = " + seconds(t) +
                                                     " after t = " + seconds(t_prev) + ")");
       points.emplace_back(t, point.speed);
       t_prev = t;
@@ -210,10 +219,10 @@ void build_vehicle(const ItemInput& in, Model& model) {
   place_on_lane(v, input.lane, in, model);
   if (input.road) {
     auto r = prob.roads.find(*input.road);
-    if (r == prob.roads.end()) throw InputError(p.where("road"), "no road with id '" + *input.road + "'");
+    if (r == prob.roads.end()) throw InputError(b.where(p, &VehicleInput::road), "no road with id '" + *input.road + "'");
     v.road = r->second;
     v.road_id = *input.road;
-    v.road_where = p.where("road");
+    v.road_where = b.where(p, &VehicleInput::road);
   } else {
     auto smooth = std::make_shared<TwoTrackProfile>();
     smooth->left = smooth->right = smooth_road();
@@ -223,7 +232,7 @@ void build_vehicle(const ItemInput& in, Model& model) {
   for (const ItemInput* s : in.children_named("sensor")) {
     const VehicleSensor sensor = sensor_binding().read(s->params);
     if (sensor.body == 1 && !v.model->spec().trailer)
-      throw InputError(s->params.where("body"), "vehicle '" + v.id + "': its type '" + v.model->id() + "' has no trailer");
+      throw InputError(sensor_binding().where(s->params, &VehicleSensor::body), "vehicle '" + v.id + "': its type '" + v.model->id() + "' has no trailer");
     v.sensors.push_back(sensor);
   }
   prob.vehicles.push_back(std::move(v));
@@ -234,7 +243,7 @@ void build_vehicle(const ItemInput& in, Model& model) {
 // this constant.
 constexpr const char* peak_window = "peak_window";
 
-const FieldBinding<VbiProblem>& vbi_binding() {
+const FieldBinding<CouplingSettings>& coupling_binding() {
   static const auto b = [] {
     using C = CouplingSettings;
     FieldBinding<C> c("", "");
@@ -254,6 +263,13 @@ const FieldBinding<VbiProblem>& vbi_binding() {
         .defaults_to("rest");
     c.integer("static_samples", &C::static_samples, "Vehicle positions of the quasi-static crawl that gives the DAF's static reference.")
         .defaults_to("400").at_least(2).at_most(100000);
+    return c;
+  }();
+  return b;
+}
+
+const FieldBinding<PeakWindow>& peak_binding() {
+  static const auto b = [] {
     using W = PeakWindow;
     FieldBinding<W> w("", "");
     w.choice("peaks", &W::kind, {{"run", W::Kind::run}, {"on_bridge", W::Kind::on_bridge}, {"window", W::Kind::window}},
@@ -261,9 +277,18 @@ const FieldBinding<VbiProblem>& vbi_binding() {
              "peak_window. The DAF's static crawl covers the same times.")
         .defaults_to("run");
     w.declare(ParamSpec::real_list(peak_window, "s", "peaks=\"window\": the times T0 T1.").optional());
+    return w;
+  }();
+  return b;
+}
+
+const FieldBinding<VbiProblem>& vbi_binding() {
+  static const auto b = [] {
+    using C = CouplingSettings;
+    using W = PeakWindow;
     FieldBinding<VbiProblem> v("vbi", "Vehicle-bridge coupling (trestle run). Time step, duration and integrator come from <transient>; bridge damping from <rayleigh>.");
-    v.include(c, [](VbiProblem& p) -> C& { return p.coupling; });
-    v.include(w, [](VbiProblem& p) -> W& { return p.peaks; });
+    v.include(coupling_binding(), [](VbiProblem& p) -> C& { return p.coupling; });
+    v.include(peak_binding(), [](VbiProblem& p) -> W& { return p.peaks; });
     return v;
   }();
   return b;
@@ -277,10 +302,11 @@ void build_vbi(const ItemInput& in, Model& model) {
   // The schemes of the registries the deck is read with (its plugins' included).
   const auto* extensions = model.find_extension<ExtensionRegistries>();
   const CouplingSchemes* schemes = extensions ? extensions->find<CouplingSchemes>() : nullptr;
-  if (!schemes) throw InputError(p.where("coupling"), "no coupling schemes are registered (register_vbi() adds them)");
-  c.create_scheme = schemes->get(c.method, p.where("coupling")).create;
+  const SourceLocation coupling_where = coupling_binding().where(p, &CouplingSettings::method);
+  if (!schemes) throw InputError(coupling_where, "no coupling schemes are registered (register_vbi() adds them)");
+  c.create_scheme = schemes->get(c.method, coupling_where).create;
   PeakWindow& w = prob.peaks;
-  w.where = p.where("peaks");
+  w.where = peak_binding().where(p, &PeakWindow::kind);
   if ((w.kind == PeakWindow::Kind::window) != p.has(peak_window))
     throw InputError(p.has(peak_window) ? p.where(peak_window) : w.where,
                      std::string(peak_window) + " T0 T1 goes with peaks=\"window\", and only with it");

@@ -217,6 +217,19 @@ std::string with_unit(double x, const char* unit) {
 }
 std::string metres(double x) { return with_unit(x, "m"); }
 
+const FieldBinding<TrailerSpec>& trailer_binding() {
+  static const auto b = [] {
+    FieldBinding<TrailerSpec> trailer("", "");
+    trailer.real("hitch_x", &TrailerSpec::hitch_x, "m", "Fifth wheel (kingpin) on the centre line, ahead of the tractor's centre of mass (negative: behind).");
+    trailer.real("trailer_mass", &TrailerSpec::mass, "kg", "Sprung mass of the trailer (load included).").positive();
+    trailer.real("trailer_x", &TrailerSpec::x, "m", "The trailer's centre of mass, behind the hitch.");
+    trailer.real("trailer_pitch_inertia", &TrailerSpec::pitch_inertia, "kg*m^2", "Trailer inertia about the transverse axis, at its centre of mass.").positive();
+    trailer.real("trailer_roll_inertia", &TrailerSpec::roll_inertia, "kg*m^2", "Trailer inertia about the longitudinal axis.").positive();
+    return trailer;
+  }();
+  return b;
+}
+
 const FieldBinding<VehicleSpec>& tractor_semitrailer_binding() {
   static const auto b = [] {
     auto t = body_binding("tractor_semitrailer",
@@ -224,13 +237,7 @@ const FieldBinding<VehicleSpec>& tractor_semitrailer_binding() {
                           "wheel (vertical force passes, rotations are free); every x is from the tractor's centre of mass, the "
                           "vehicle straight.",
                           true, true);
-    FieldBinding<TrailerSpec> trailer("", "");
-    trailer.real("hitch_x", &TrailerSpec::hitch_x, "m", "Fifth wheel (kingpin) on the centre line, ahead of the tractor's centre of mass (negative: behind).");
-    trailer.real("trailer_mass", &TrailerSpec::mass, "kg", "Sprung mass of the trailer (load included).").positive();
-    trailer.real("trailer_x", &TrailerSpec::x, "m", "The trailer's centre of mass, behind the hitch.");
-    trailer.real("trailer_pitch_inertia", &TrailerSpec::pitch_inertia, "kg*m^2", "Trailer inertia about the transverse axis, at its centre of mass.").positive();
-    trailer.real("trailer_roll_inertia", &TrailerSpec::roll_inertia, "kg*m^2", "Trailer inertia about the longitudinal axis.").positive();
-    t.include(trailer, [](VehicleSpec& v) -> TrailerSpec& { return *v.trailer; });
+    t.include(trailer_binding(), [](VehicleSpec& v) -> TrailerSpec& { return *v.trailer; });
     return t;
   }();
   return b;
@@ -250,11 +257,12 @@ void build_tractor_semitrailer(const ItemInput& in, Model& model) {
   const TrailerSpec& t = *v.trailer;
   // VehicleModel checks these too (for types built in code); here the error names the attribute.
   if (!(t.x < t.hitch_x))
-    throw InputError(p.where("trailer_x"), "trailer_x = " + metres(t.x) + " must lie behind hitch_x = " + metres(t.hitch_x) +
+    throw InputError(trailer_binding().where(p, &TrailerSpec::x), "trailer_x = " + metres(t.x) + " must lie behind hitch_x = " + metres(t.hitch_x) +
                                                " (the trailer hangs on its hitch)");
+  static const FieldBinding<WheelSpec> wheel = wheel_binding(false);  // an axle's x is its wheel's
   for (const ItemInput* a : in.children_named("axle"))
     if (const AxleInput axle = axle_on_trailer_binding().read(a->params); axle.wheel.body == 1 && !(axle.wheel.x < t.hitch_x))
-      throw InputError(a->params.where("x"), "a trailer axle must lie behind hitch_x = " + metres(t.hitch_x));
+      throw InputError(wheel.where(a->params, &WheelSpec::x), "a trailer axle must lie behind hitch_x = " + metres(t.hitch_x));
   add_axles(in, v);
   add_vehicle_type(in, model, std::move(v));
 }

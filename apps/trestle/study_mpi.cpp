@@ -6,15 +6,23 @@
 // rank 0) would be simpler, but Debian's Open MPI 4.1 has no asynchronous progress ("OMPI
 // progress: no" in ompi_info): between machines its one-sided components (pt2pt, rdma over
 // TCP) progress only while the target calls MPI, and rank 0 spends its time inside a case.
-// A coordinator that polls every millisecond answers within a millisecond whatever rank 0 is
-// doing, and carries the outcomes and the stop requests too. It sleeps between polls (no busy
-// wait in a blocking MPI call), so it costs rank 0's own worker nothing measurable.
+// A coordinator that polls answers within a poll interval whatever rank 0 is doing, and
+// carries the outcomes and the stop requests too. It sleeps between polls (no busy wait in a
+// blocking MPI call).
 //
-// Messages (all small): a worker rank sends NEED (a worker is idle), RESULT (a case's outcome
-// as its JSON text, study_resume.hpp), INTERRUPT (a signal reached it) and, when its workers
-// are done, DONE; rank 0 answers NEED with CASE (an index, or -1: none left), DONE with BYE,
-// and sends STOP to every rank still working after an interrupt. Messages between two ranks
-// arrive in order, so a rank that waits for BYE has had every STOP meant for it.
+// The other ranks keep a spare case in hand for each worker thread, asked for while the
+// worker runs its current one, so that a worker that finishes starts the next case at once
+// instead of waiting a round trip of polls; and their main threads sleep until a worker needs
+// them, waking every few milliseconds only to look for rank 0's answers and stop requests.
+// Near the end rank 0 gives no spares (fewer cases are left than there are workers), so that
+// no case waits in one rank's hand while another rank's worker is idle.
+//
+// Messages (all small): a worker rank sends NEED (a worker is idle, or a spare is wanted),
+// RESULT (a case's outcome as its JSON text, study_resume.hpp), INTERRUPT (a signal reached
+// it) and, when its workers are done, DONE; rank 0 answers NEED with CASE (an index; -1: none
+// left; -2: no spare now), DONE with BYE, and sends STOP to every rank still working after an
+// interrupt. Messages between two ranks arrive in order, so a rank that waits for BYE has had
+// every STOP meant for it.
 
 #include <mpi.h>
 #include <unistd.h>
@@ -39,7 +47,15 @@ namespace {
 
 enum Tag : int { need = 1, result, interrupt, done, give_case, stop, bye };
 
-constexpr auto poll_interval = std::chrono::milliseconds(1);
+// What a NEED asks for, and what CASE answers besides an index.
+enum NeedKind : long { for_idle_worker = 0, spare = 1 };
+constexpr long no_case_left = -1, no_spare_now = -2;
+
+// Rank 0's coordinator answers within this; a worker rank's main thread looks for answers this
+// often while one of its workers waits for a case, and for stop requests otherwise.
+constexpr auto coordinator_poll = std::chrono::milliseconds(2);
+constexpr auto starving_poll = std::chrono::milliseconds(1);
+constexpr auto idle_poll = std::chrono::milliseconds(10);
 
 class MpiRuntime {
  public:
@@ -125,6 +141,8 @@ int coordinate(const MpiRuntime& mpi, StudySession& session, int jobs, const Reg
   std::fflush(stdout);
   std::mutex lock;  // the counter and the session, shared by the workers and this thread
   std::size_t next = 0;
+  // Every rank runs as many workers (the same --jobs): spares stop when no more cases are left.
+  const std::size_t all_workers = threads * static_cast<std::size_t>(mpi.size());
   auto take = [&]() -> std::optional<std::size_t> {
     if (next < to_run.size() && interrupt_signal() == 0) return to_run[next++];
     return std::nullopt;
@@ -158,13 +176,14 @@ int coordinate(const MpiRuntime& mpi, StudySession& session, int jobs, const Reg
     if (probe(MPI_ANY_SOURCE, st)) {
       switch (st.MPI_TAG) {
         case need: {
-          receive_long(st);
-          std::optional<std::size_t> k;
+          const long kind = receive_long(st);
+          long answer = no_case_left;
           {
             const std::lock_guard<std::mutex> hold(lock);
-            k = take();
+            if (kind == spare && to_run.size() - next <= all_workers) answer = no_spare_now;
+            else if (const auto k = take()) answer = static_cast<long>(*k);
           }
-          send_long(k ? static_cast<long>(*k) : -1, st.MPI_SOURCE, give_case);
+          send_long(answer, st.MPI_SOURCE, give_case);
           break;
         }
         case result: {
@@ -200,7 +219,7 @@ int coordinate(const MpiRuntime& mpi, StudySession& session, int jobs, const Reg
       const std::lock_guard<std::mutex> hold(lock);
       if (local_done && n_working == 0) break;
     }
-    std::this_thread::sleep_for(poll_interval);
+    std::this_thread::sleep_for(coordinator_poll);
   }
   workers.join();
   return session.finish();
@@ -209,50 +228,65 @@ int coordinate(const MpiRuntime& mpi, StudySession& session, int jobs, const Reg
 // A rank other than 0: its workers take cases from rank 0 through this thread.
 int work(const StudySpec& study, const std::vector<StudyCase>& cases, int jobs, const Registries& registries,
          const InputLimits& limits) {
+  const auto threads = static_cast<std::size_t>(jobs > 0 ? jobs : 1);
   std::mutex lock;
-  std::condition_variable ready;
-  std::deque<long> given;    // cases rank 0 gave, not yet taken by a worker
-  long wanted = 0;           // NEEDs to send
-  bool none_left = false;    // rank 0 answered -1
+  std::condition_variable ready;   // a case came, or none is left: for the workers
+  std::condition_variable wanted;  // a worker needs this thread: for this thread
+  std::deque<long> given;          // cases rank 0 gave, not yet taken by a worker
+  std::size_t waiting = 0;         // workers waiting for a case
+  std::size_t asked = 0;           // NEEDs sent, not yet answered
+  bool none_left = false;          // rank 0 answered no_case_left
+  bool spares_refused = false;     // rank 0 answered no_spare_now: ask only for idle workers
   bool workers_done = false;
   std::deque<std::string> outbox;  // RESULT messages to send
+  // What this rank holds or has asked for: a case for each waiting worker, and a spare each.
+  auto short_of = [&]() -> std::size_t {
+    if (none_left) return 0;
+    const std::size_t want = waiting + (spares_refused ? 0 : threads), have = given.size() + asked;
+    return want > have ? want - have : 0;
+  };
   CaseSchedule schedule;
   schedule.next = [&]() -> std::optional<std::size_t> {
     std::unique_lock<std::mutex> hold(lock);
-    ++wanted;
+    ++waiting;
+    wanted.notify_one();
     ready.wait(hold, [&] { return !given.empty() || none_left; });
+    --waiting;
     if (given.empty()) return std::nullopt;
     const long k = given.front();
     given.pop_front();
+    wanted.notify_one();  // a spare to replace
     return static_cast<std::size_t>(k);
   };
   schedule.done = [&](std::size_t k, const CaseOutcome& o) {
     const std::lock_guard<std::mutex> hold(lock);
     outbox.push_back(result_message(study, cases, k, o));
+    wanted.notify_one();
   };
   // Without cases (this rank could not read them) it takes none, and says it is done at once.
   workers_done = cases.empty();
   std::thread workers([&] {
     if (cases.empty()) return;
-    run_scheduled_cases(study, cases, static_cast<std::size_t>(jobs > 0 ? jobs : 1), registries, limits, schedule);
+    run_scheduled_cases(study, cases, threads, registries, limits, schedule);
     const std::lock_guard<std::mutex> hold(lock);
     workers_done = true;
+    wanted.notify_one();
   });
 
   bool told = false;
   for (;;) {
     std::deque<std::string> results;
-    long needs = 0;
+    std::vector<long> needs;  // the kind of each NEED to send
     bool finished = false;
     {
       const std::lock_guard<std::mutex> hold(lock);
       results.swap(outbox);
-      needs = wanted;
-      wanted = 0;
+      for (std::size_t n = short_of(); n > 0; --n, ++asked)
+        needs.push_back(given.size() + asked < waiting ? for_idle_worker : spare);
       finished = workers_done;
     }
-    for (const std::string& r : results) send_text(r, 0, result);  // before the next NEED: in order
-    for (long n = 0; n < needs; ++n) send_long(0, 0, need);
+    for (const std::string& r : results) send_text(r, 0, result);
+    for (const long kind : needs) send_long(kind, 0, need);
     if (const int signal = interrupt_signal(); signal != 0 && !told) {
       send_long(signal, 0, interrupt);
       told = true;
@@ -264,19 +298,28 @@ int work(const StudySpec& study, const std::vector<StudyCase>& cases, int jobs, 
       any = true;
       const long v = receive_long(st);
       const std::lock_guard<std::mutex> hold(lock);
-      if (st.MPI_TAG == give_case && v >= 0) given.push_back(v);
-      else if (st.MPI_TAG == give_case) none_left = true;
-      else if (st.MPI_TAG == stop && interrupt_signal() == 0) request_interrupt(static_cast<int>(v));
+      if (st.MPI_TAG == give_case) {
+        --asked;
+        if (v >= 0) given.push_back(v);
+        else if (v == no_spare_now) spares_refused = true;
+        else none_left = true;
+      } else if (st.MPI_TAG == stop && interrupt_signal() == 0) {
+        request_interrupt(static_cast<int>(v));
+      }
       ready.notify_all();
     }
-    if (!any && results.empty() && needs == 0) std::this_thread::sleep_for(poll_interval);
+    if (any || !results.empty() || !needs.empty()) continue;
+    std::unique_lock<std::mutex> hold(lock);
+    const bool starving = waiting > given.size() && asked > 0;  // an answer is awaited by an idle worker
+    wanted.wait_for(hold, starving ? starving_poll : idle_poll,
+                    [&] { return !outbox.empty() || short_of() > 0 || workers_done; });
   }
   workers.join();
   // Leave only when rank 0 says so: every message it sent this rank has then come.
   send_long(0, 0, done);
   for (MPI_Status st;;) {
     if (!probe(0, st)) {
-      std::this_thread::sleep_for(poll_interval);
+      std::this_thread::sleep_for(starving_poll);
       continue;
     }
     const long v = receive_long(st);

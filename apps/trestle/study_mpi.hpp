@@ -4,7 +4,8 @@
 //
 // Rank 0 owns the outputs (study_session.hpp): it reads the study, claims DIR/NAME, writes the
 // case decks, hands out the cases one at a time to whichever rank asks (dynamic scheduling,
-// so that a slow case holds up nobody), writes every outcome to its file as it comes and,
+// so that a slow case holds up nobody; a worker keeps one spare case in hand but for the last
+// few cases, so that it never waits for a message between two cases), writes every outcome to its file as it comes and,
 // at the end, the tables. The other ranks read the study and the case decks rank 0 wrote:
 // DIR must be on a file system every rank sees. A signal to any rank stops every rank at the
 // end of its current time step; the cases that finished are in the table (docs/cluster.md).

@@ -14,28 +14,28 @@ void Peak::update(double v, double t) {
 }
 
 HistoryRecorder::HistoryRecorder(std::string name, std::vector<Channel> channels, int every)
-    : name_(std::move(name)), channels_(std::move(channels)), every_(every), peaks_(channels_.size()) {}
+    : name_(std::move(name)), channels_(std::move(channels)), every_(every), peaks_(channels_.size()),
+      values_(channels_.size()), rows_(channels_.size() + 1) {}
 
 void HistoryRecorder::observe(const ResponseView& r) {
   const bool keep = r.step % every_ == 0;
   // A step's time is t0 + step dt: the window's ends, computed the same way, may differ in the last bits.
   const double slack = 1e-9 * std::max(1.0, std::abs(r.t));
   const bool in_window = r.t >= peak_t0_ - slack && r.t <= peak_t1_ + slack;
-  std::vector<double> row;
-  if (keep) row.push_back(r.t);
   for (std::size_t k = 0; k < channels_.size(); ++k) {
-    const double v = channels_[k].value(r);
-    if (in_window) peaks_[k].update(v, r.t);
-    if (keep) row.push_back(v);
+    values_[k] = channels_[k].value(r);
+    if (in_window) peaks_[k].update(values_[k], r.t);
   }
-  if (keep) rows_.push_back(std::move(row));
+  if (!keep) return;
+  rows_.push(r.t);
+  for (const double v : values_) rows_.push(v);
 }
 
 std::string HistoryRecorder::write_csv(const std::string& dir) const {
   std::vector<std::string> header{"time_s"};
   for (const auto& c : channels_) header.push_back(c.unit.empty() ? c.name : c.name + "_" + c.unit);  // a count has no unit
   CsvWriter w(dir + "/" + name_ + ".csv", header);
-  for (const auto& row : rows_) {
+  for (const HistoryRows::Row row : rows_) {
     for (double v : row) w.cell(v);
     w.end_row();
   }

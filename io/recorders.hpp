@@ -11,6 +11,7 @@
 
 #include "core/dof_map.hpp"
 #include "io/deck.hpp"
+#include "io/history_rows.hpp"
 #include "io/output_writer.hpp"
 #include "solvers/rayleigh.hpp"
 #include "solvers/transient.hpp"
@@ -39,7 +40,7 @@ class HistoryRecorder final : public OutputWriter {
   const std::vector<Channel>& channels() const { return channels_; }
   const std::vector<Peak>& peaks() const { return peaks_; }
   // Recorded rows: time then one value per channel.
-  const std::vector<std::vector<double>>& rows() const { return rows_; }
+  const HistoryRows& rows() const { return rows_; }
   // Writes DIR/NAME.csv; returns its path.
   std::string write_csv(const std::string& dir) const;
   // Writes its CSV file where `results` says (RESULTS/NAME.csv).
@@ -55,7 +56,8 @@ class HistoryRecorder final : public OutputWriter {
   int every_;
   double peak_t0_ = -std::numeric_limits<double>::infinity(), peak_t1_ = std::numeric_limits<double>::infinity();
   std::vector<Peak> peaks_;
-  std::vector<std::vector<double>> rows_;
+  std::vector<double> values_;  // this step's, before they go into rows_ (no allocation a step)
+  HistoryRows rows_;
 };
 
 // Builds the deck's recorders. `rayleigh` enters the damping part of reactions. The recorders

@@ -2,6 +2,7 @@
 // complete, numerical failures named by step, time and quantity, and runs stopped by a signal.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <csignal>
 #include <filesystem>
@@ -167,7 +168,7 @@ TEST_CASE("a stop token requested from another thread stops a transient run at a
   CHECK(full.steps == 100);
   // Whole steps: the initial state and steps 1 to 25, each row as the uninterrupted run has it.
   REQUIRE(cut[0]->rows().size() == 26);
-  for (std::size_t k = 0; k < 26; ++k) CHECK(cut[0]->rows()[k] == whole[0]->rows()[k]);
+  for (std::size_t k = 0; k < 26; ++k) CHECK(std::ranges::equal(cut[0]->rows()[k], whole[0]->rows()[k]));
 }
 
 TEST_CASE("inside an interruptible section a signal is recorded for the time loop to honour") {

@@ -4,6 +4,7 @@
 // thrown by a bump, and reproducible roughness.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <csignal>
 #include <cmath>
 #include <filesystem>
@@ -1029,7 +1030,7 @@ TEST_CASE("a stop token requested from another thread stops a coupled run at a s
   CHECK_THAT(stopped.t_end, WithinRel(0.014, 1e-12));
   CHECK(full.steps == 100);
   REQUIRE(cut[0]->history().rows().size() == 8);  // the initial state and steps 1 to 7, whole
-  for (std::size_t k = 0; k < 8; ++k) CHECK(cut[0]->history().rows()[k] == whole[0]->history().rows()[k]);
+  for (std::size_t k = 0; k < 8; ++k) CHECK(std::ranges::equal(cut[0]->history().rows()[k], whole[0]->history().rows()[k]));
 }
 
 TEST_CASE("a coupled run that diverges names the step, the time and the bridge DOF") {

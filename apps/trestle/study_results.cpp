@@ -81,11 +81,10 @@ double value_at(const HistoryRecorder& h, std::size_t k, double t, const StudyRe
                   rows.empty() ? 0.0 : rows.front()[0], rows.empty() ? 0.0 : rows.back()[0]);
     throw InputError(r.where, text);
   }
-  const auto after = std::lower_bound(rows.begin(), rows.end(), t, [](const std::vector<double>& row, double x) { return row[0] < x; });
+  const auto after = std::lower_bound(rows.begin(), rows.end(), t, [](HistoryRows::Row row, double x) { return row[0] < x; });
   if (after == rows.end()) return rows.back()[k + 1];
   if (after == rows.begin() || (*after)[0] - t <= eps) return (*after)[k + 1];
-  const auto& a = *(after - 1);
-  const auto& b = *after;
+  const HistoryRows::Row a = *(after - 1), b = *after;
   return a[k + 1] + (t - a[0]) / (b[0] - a[0]) * (b[k + 1] - a[k + 1]);
 }
 

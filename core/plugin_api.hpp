@@ -19,7 +19,9 @@
 // 5: Registries gained the commands. 6: Registries gained the result writers, OutputWriter
 // reports_status(). 7: the VBI Contact gained its rows in the bridge's unknowns, and
 // BridgeSubsystem prepare_rows, prepare_obs and contact_value (what a coupling scheme sees).
-#define TRESTLE_PLUGIN_ABI_VERSION 7
+// 8: AnalysisSetup gained the study case's assembled matrices; HistoryRecorder keeps its rows
+// as HistoryRows (one block of memory).
+#define TRESTLE_PLUGIN_ABI_VERSION 8
 
 #define TRESTLE_PLUGIN_EXPORT extern "C" __attribute__((visibility("default")))
 

@@ -19,6 +19,7 @@
 #include <typeindex>
 #include <vector>
 
+#include "core/assembled_matrices.hpp"
 #include "core/dof_map.hpp"
 #include "core/registries.hpp"
 #include "core/registry.hpp"
@@ -58,6 +59,7 @@ struct AnalysisSetup {
   const RayleighDamping& rayleigh;
   const TransientSettings& settings;
   AnalysisCache* cache = nullptr;                    // shared with the other cases of a study, or none
+  AssembledMatrices* matrices = nullptr;             // a study case's K and M, assembled once, or none
   std::function<void(const std::string&)> warn = {};  // a warning about the deck (none: not shown)
 };
 

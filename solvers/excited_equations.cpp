@@ -35,11 +35,11 @@ std::vector<bool> excited_equations(std::span<const SparseMatrix* const> matrice
   return mask;
 }
 
-ExcitedBlock assemble_excited_block(const Model& model, const DofMap& map, const std::vector<int>& seeds) {
+namespace {
+// The block of the lower triangles K, M and C over the equations `seeds` reach; each of them
+// freed as soon as its block is cut.
+ExcitedBlock cut_out(SparseMatrix& K, SparseMatrix& M, SparseMatrix& C, const std::vector<int>& seeds) {
   ExcitedBlock b;
-  SparseMatrix K = assemble(model, map, MatrixKind::stiffness, Triangle::lower);
-  SparseMatrix M = assemble(model, map, MatrixKind::mass, Triangle::lower);
-  SparseMatrix C = assemble(model, map, MatrixKind::damping, Triangle::lower);
   const SparseMatrix* matrices[] = {&K, &M, &C};
   b.eqs = EquationSubset(excited_equations(matrices, seeds));
   // Swapped in (Eigen 3.4's assignment from a temporary copies), each full matrix freed at once.
@@ -49,6 +49,21 @@ ExcitedBlock assemble_excited_block(const Model& model, const DofMap& map, const
     release(*full);
   }
   return b;
+}
+}  // namespace
+
+ExcitedBlock assemble_excited_block(const Model& model, const DofMap& map, const std::vector<int>& seeds) {
+  SparseMatrix K = assemble(model, map, MatrixKind::stiffness, Triangle::lower);
+  SparseMatrix M = assemble(model, map, MatrixKind::mass, Triangle::lower);
+  SparseMatrix C = assemble(model, map, MatrixKind::damping, Triangle::lower);
+  return cut_out(K, M, C, seeds);
+}
+
+ExcitedBlock assemble_excited_block(AssembledMatrices& matrices, const std::vector<int>& seeds) {
+  SparseMatrix K = lower_triangle(matrices.full(MatrixKind::stiffness));
+  SparseMatrix M = lower_triangle(matrices.full(MatrixKind::mass));
+  SparseMatrix C = assemble(matrices.model(), matrices.map(), MatrixKind::damping, Triangle::lower);
+  return cut_out(K, M, C, seeds);
 }
 
 }  // namespace trestle

@@ -8,6 +8,7 @@
 #include <span>
 #include <vector>
 
+#include "core/assembled_matrices.hpp"
 #include "core/assembly.hpp"
 #include "core/dof_map.hpp"
 #include "core/model.hpp"
@@ -26,5 +27,10 @@ struct ExcitedBlock {
   SparseMatrix K, M, C;
 };
 ExcitedBlock assemble_excited_block(const Model& model, const DofMap& map, const std::vector<int>& seeds);
+// The same with K and M cut from `matrices`' full ones (assembled there once, for every use a
+// study's case makes of them) and C assembled here. The lower triangle of a full matrix holds
+// the sums of the same element entries, so the block is the same but for the order of
+// additions in a model of more than 2^18 element entries (assemble() sums them in chunks).
+ExcitedBlock assemble_excited_block(AssembledMatrices& matrices, const std::vector<int>& seeds);
 
 }  // namespace trestle

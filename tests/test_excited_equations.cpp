@@ -4,6 +4,7 @@
 // ignored.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -195,4 +196,30 @@ TEST_CASE("the products of a system stored by its lower triangles equal those of
                   std::invalid_argument);  // both triangles
   const Eigen::VectorXd Mu = 3 * (M * u);
   CHECK((y - Mu).lpNorm<Eigen::Infinity>() <= 1e-12 * Mu.lpNorm<Eigen::Infinity>());
+}
+
+TEST_CASE("the block cut from a study case's full K and M is the one assembled by its lower triangles") {
+  const Deck d = test::deck(plate("<spring id=\"d1\" n1=\"@1.5,0,0\" n2=\"@1.75,0.2,0\" dof=\"uz\" c=\"300\"/>\n"));
+  const DofMap map(*d.model);
+  const int uz = map.equation(d.model->node_index("@1.5,0,0"), Dof::uz);
+  AssembledMatrices matrices(*d.model, map);
+  const SparseMatrix* K = &matrices.full(MatrixKind::stiffness);
+  CHECK(&matrices.full(MatrixKind::stiffness) == K);  // assembled once, then kept
+  CHECK(K->nonZeros() > assemble(*d.model, map, MatrixKind::stiffness, Triangle::lower).nonZeros());  // both triangles
+  const ExcitedBlock cut = assemble_excited_block(matrices, {uz});
+  const ExcitedBlock direct = assemble_excited_block(*d.model, map, {uz});
+  REQUIRE(cut.eqs.size() == direct.eqs.size());
+  CHECK(cut.eqs.size() < static_cast<Eigen::Index>(map.n_free()));  // the in-plane DOFs dropped
+  // Bit for bit: the same element entries summed in the same order (fewer than 2^18 of them).
+  auto same = [](SparseMatrix a, SparseMatrix b) {
+    a.makeCompressed(), b.makeCompressed();
+    return a.rows() == b.rows() && a.nonZeros() == b.nonZeros() &&
+           std::equal(a.outerIndexPtr(), a.outerIndexPtr() + a.outerSize() + 1, b.outerIndexPtr()) &&
+           std::equal(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros(), b.innerIndexPtr()) &&
+           std::equal(a.valuePtr(), a.valuePtr() + a.nonZeros(), b.valuePtr());
+  };
+  CHECK(same(cut.K, direct.K));
+  CHECK(same(cut.M, direct.M));
+  CHECK(same(cut.C, direct.C));
+  CHECK(same(lower_triangle(matrices.full(MatrixKind::mass)), assemble(*d.model, map, MatrixKind::mass, Triangle::lower)));
 }

@@ -105,7 +105,8 @@ TEST_CASE("a study's cases share a crawl only when its key is the same, and get 
   const Crawl second(lab_deck("1.2", "<road id=\"floor\" type=\"iso8608\" class=\"A\" seed=\"8\"/>"));
   int computed = 0;
   auto count = [&](const Crawl& c) {
-    auto key = crawl_key(*c.deck.model, c.map, c.problem, {&c.deck.recorders[0]}, c.window(), 400);
+    AssembledMatrices matrices(*c.deck.model, c.map);
+    auto key = crawl_key(matrices, c.problem, {&c.deck.recorders[0]}, c.window(), 400);
     REQUIRE(key);
     return crawls.peaks(std::move(*key), [&] { ++computed; return std::vector<double>{c.peak()}; })[0];
   };
@@ -126,5 +127,6 @@ TEST_CASE("a study's cases share a crawl only when its key is the same, and get 
   CHECK(shared_second[0].static_peak == alone[0].static_peak);
   CHECK(shared_first[0].static_peak == alone[0].static_peak);
   // The acceleration recorder has no static counterpart: a key of the displacement alone.
-  CHECK_FALSE(crawl_key(*first.deck.model, first.map, first.problem, {&first.deck.recorders[1]}, first.window(), 400));
+  AssembledMatrices matrices(*first.deck.model, first.map);
+  CHECK_FALSE(crawl_key(matrices, first.problem, {&first.deck.recorders[1]}, first.window(), 400));
 }

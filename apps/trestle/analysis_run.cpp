@@ -39,7 +39,7 @@ int run_deck_analysis(const Deck& deck, const std::string& deck_path, const std:
   const RayleighDamping rayleigh = resolve_rayleigh(deck, map);
   const TransientSettings settings = transient_settings(deck, map, rayleigh);
   auto warn = [](const std::string& w) { std::fprintf(stderr, "trestle: warning: %s\n", w.c_str()); };
-  const std::unique_ptr<Analysis> analysis = make_analysis({deck, map, rayleigh, settings, nullptr, warn});
+  const std::unique_ptr<Analysis> analysis = make_analysis({deck, map, rayleigh, settings, nullptr, nullptr, warn});
   check_recorder_names(deck, command);
 
   // The folder is claimed once the deck is known to be sound: a bad deck leaves the last result.

@@ -10,7 +10,7 @@
 #include <mutex>
 #include <thread>
 
-#include "core/assembly.hpp"
+#include "core/assembled_matrices.hpp"
 #include "core/dof_map.hpp"
 #include "core/interrupt.hpp"
 #include "io/analysis.hpp"
@@ -38,16 +38,17 @@ namespace {
 // the exact K and M and the number of modes, so a case gets the bits it would compute alone.
 class RayleighModes {
  public:
-  Eigen::VectorXd omega_squared(const Deck& deck, const DofMap& map, int n_modes) {
-    Entry e{assemble(*deck.model, map, MatrixKind::stiffness), assemble(*deck.model, map, MatrixKind::mass), n_modes, {}};
+  Eigen::VectorXd omega_squared(AssembledMatrices& matrices, int n_modes) {
+    const SparseMatrix& K = matrices.full(MatrixKind::stiffness);
+    const SparseMatrix& M = matrices.full(MatrixKind::mass);
     {
       const std::lock_guard<std::mutex> hold(lock_);
       for (const Entry& k : known_)
-        if (k.same(e)) return k.omega_squared;
+        if (k.n_modes == n_modes && same(k.K, K) && same(k.M, M)) return k.omega_squared;
     }
     ModalOptions o;
     o.n_modes = n_modes;
-    e.omega_squared = solve_modal(*deck.model, map, e.K, e.M, o).omega_squared;
+    Entry e{K, M, n_modes, solve_modal(matrices.model(), matrices.map(), K, M, o).omega_squared};
     const std::lock_guard<std::mutex> hold(lock_);
     known_.push_back(e);
     return e.omega_squared;
@@ -58,23 +59,22 @@ class RayleighModes {
     SparseMatrix K, M;
     int n_modes;
     Eigen::VectorXd omega_squared;
-    static bool same(const SparseMatrix& a, const SparseMatrix& b) {
-      if (a.rows() != b.rows() || a.cols() != b.cols() || a.nonZeros() != b.nonZeros()) return false;
-      return std::equal(a.outerIndexPtr(), a.outerIndexPtr() + a.outerSize() + 1, b.outerIndexPtr()) &&
-             std::equal(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros(), b.innerIndexPtr()) &&
-             std::equal(a.valuePtr(), a.valuePtr() + a.nonZeros(), b.valuePtr());
-    }
-    bool same(const Entry& o) const { return n_modes == o.n_modes && same(K, o.K) && same(M, o.M); }
   };
+  static bool same(const SparseMatrix& a, const SparseMatrix& b) {
+    if (a.rows() != b.rows() || a.cols() != b.cols() || a.nonZeros() != b.nonZeros()) return false;
+    return std::equal(a.outerIndexPtr(), a.outerIndexPtr() + a.outerSize() + 1, b.outerIndexPtr()) &&
+           std::equal(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros(), b.innerIndexPtr()) &&
+           std::equal(a.valuePtr(), a.valuePtr() + a.nonZeros(), b.valuePtr());
+  }
   std::mutex lock_;
   std::vector<Entry> known_;
 };
 
 // resolve_rayleigh(deck, map), the eigenvalues of mode1 and mode2 taken from the study's cache.
-RayleighDamping case_rayleigh(const Deck& deck, const DofMap& map, AnalysisCache* cache) {
+RayleighDamping case_rayleigh(const Deck& deck, AssembledMatrices& matrices, AnalysisCache* cache) {
   const auto& r = deck.rayleigh;
-  if (!cache || !r.given || r.kind != RayleighDeckSettings::Kind::modes) return resolve_rayleigh(deck, map);
-  const Eigen::VectorXd w2 = cache->get<RayleighModes>().omega_squared(deck, map, std::max(r.mode1, r.mode2));
+  if (!cache || !r.given || r.kind != RayleighDeckSettings::Kind::modes) return resolve_rayleigh(deck, matrices.map());
+  const Eigen::VectorXd w2 = cache->get<RayleighModes>().omega_squared(matrices, std::max(r.mode1, r.mode2));
   return RayleighDamping::from_ratio(r.zeta, std::sqrt(w2[r.mode1 - 1]), std::sqrt(w2[r.mode2 - 1]));
 }
 
@@ -93,9 +93,11 @@ std::vector<double> run_case(const StudySpec& study, const std::string& deck_pat
   const Deck deck = read_deck(deck_path, registries, limits);
   if (!deck.transient.given) throw InputError({deck_path, 0, 0}, "the deck has no <analysis><transient> to run");
   const DofMap map(*deck.model);
-  const RayleighDamping rayleigh = case_rayleigh(deck, map, cache);
+  // K and M, assembled once for the sharing keys (Rayleigh modes, bridge, crawl) and the bridge block.
+  AssembledMatrices matrices(*deck.model, map);
+  const RayleighDamping rayleigh = case_rayleigh(deck, matrices, cache);
   const TransientSettings settings = transient_settings(deck, map, rayleigh);
-  const std::unique_ptr<Analysis> analysis = make_analysis({deck, map, rayleigh, settings, cache});
+  const std::unique_ptr<Analysis> analysis = make_analysis({deck, map, rayleigh, settings, cache, &matrices});
   analysis->prepare();
   const RunEnd end = analysis->run({}, stop);
   if (end.stopped_by != 0) throw_interrupted(end.stopped_by, end.steps, settings);

@@ -10,7 +10,8 @@ bool has_static_counterpart(const RecorderSpec& r) {
 
 std::vector<RunSummary::Daf> bridge_dafs(const Deck& deck, const DofMap& map, const VbiProblem& problem,
                                          const std::vector<std::unique_ptr<HistoryRecorder>>& recorders,
-                                         std::pair<double, double> window, StaticCrawls* crawls) {
+                                         std::pair<double, double> window, StaticCrawls* crawls,
+                                         AssembledMatrices* matrices) {
   std::vector<ChannelValue> channels;
   std::vector<const RecorderSpec*> specs;
   std::vector<std::pair<const HistoryRecorder*, std::size_t>> where;
@@ -28,7 +29,10 @@ std::vector<RunSummary::Daf> bridge_dafs(const Deck& deck, const DofMap& map, co
   const int samples = problem.coupling.static_samples;
   auto crawl = [&] { return crawl_static_peaks(*deck.model, map, problem, window, samples, channels); };
   std::optional<CrawlKey> key;
-  if (crawls) key = crawl_key(*deck.model, map, problem, specs, window, samples);
+  if (crawls) {
+    AssembledMatrices own(*deck.model, map);
+    key = crawl_key(matrices ? *matrices : own, problem, specs, window, samples);
+  }
   const std::vector<double> statics = key ? crawls->peaks(std::move(*key), crawl) : crawl();
   for (std::size_t i = 0; i < channels.size(); ++i) {
     const auto& [h, k] = where[i];

@@ -16,10 +16,12 @@
 namespace trestle::vbi {
 
 // recorders: make_recorders(deck, ...), in deck order, after the run (their peaks over `window`).
-// crawls: a study's shared crawls (the same values, computed once), or none.
+// crawls: a study's shared crawls (the same values, computed once), or none; matrices: the
+// study case's K, for the crawl's key (none: assembled for it).
 std::vector<RunSummary::Daf> bridge_dafs(const Deck& deck, const DofMap& map, const VbiProblem& problem,
                                          const std::vector<std::unique_ptr<HistoryRecorder>>& recorders,
-                                         std::pair<double, double> window, StaticCrawls* crawls = nullptr);
+                                         std::pair<double, double> window, StaticCrawls* crawls = nullptr,
+                                         AssembledMatrices* matrices = nullptr);
 
 // Whether a deck recorder's channels have a static counterpart (and so a DAF).
 bool has_static_counterpart(const RecorderSpec& r);

@@ -44,7 +44,7 @@ std::unique_ptr<CouplingScheme> make_scheme(const CouplingSettings& c) {
 }  // namespace
 
 CoupledRun::CoupledRun(const Model& model, const DofMap& map, const VbiProblem& problem, const TransientSettings& s,
-                       SharedBridges* shared)
+                       SharedBridges* shared, AssembledMatrices* matrices)
     : map_(map), problem_(problem), settings_(s), coupling_(problem.coupling), weights_(StepWeights::from(s)),
       other_loads_(model, map, CouplingSettings::gravity) {
   const auto start = std::chrono::steady_clock::now();
@@ -56,7 +56,13 @@ CoupledRun::CoupledRun(const Model& model, const DofMap& map, const VbiProblem& 
   other_loads_.add_loaded_equations(seeds);
   for (const VehiclePlacement& v : problem.vehicles)
     for (const auto& lane : v.wheel_lanes) add_lane_equations(map, *lane, seeds);
-  ExcitedBlock block = assemble_excited_block(model, map, seeds);
+  // A run and a study's case of the same deck cut the block from full K and M alike (the
+  // case's `matrices` keep theirs for its other uses; a run's own go when it is cut out).
+  ExcitedBlock block = [&] {
+    if (matrices) return assemble_excited_block(*matrices, seeds);
+    AssembledMatrices own(model, map);
+    return assemble_excited_block(own, seeds);
+  }();
   if (s.method == TransientMethod::modal) {
     auto modal = shared ? std::make_unique<ModalBridge>(model, shared->modal(model, map, std::move(block), s, seeds), s)
                         : std::make_unique<ModalBridge>(model, map, std::move(block), s, seeds);

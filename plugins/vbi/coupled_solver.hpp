@@ -31,6 +31,7 @@
 #include <span>
 #include <vector>
 
+#include "core/assembled_matrices.hpp"
 #include "core/dof_map.hpp"
 #include "core/model.hpp"
 #include "core/transient_loads.hpp"
@@ -90,9 +91,10 @@ class CoupledRun final : public RunContext {
   // with n_modes, static_correction and modal damping).
   // With `shared`, the bridge's operator (direct, or modal: its modes) comes from it (built once
   // for equal bridges and shared read-only with other runs and threads, shared_bridge.hpp);
-  // results are the same.
+  // results are the same. With `matrices` (a study case's, core/assembled_matrices.hpp) K and
+  // M come from it; without, the run assembles them itself, the same way.
   CoupledRun(const Model& model, const DofMap& map, const VbiProblem& problem, const TransientSettings& bridge,
-             SharedBridges* shared = nullptr);
+             SharedBridges* shared = nullptr, AssembledMatrices* matrices = nullptr);
   ~CoupledRun();
 
   // Throws SolverError naming step, time and quantity when the coupling does not converge

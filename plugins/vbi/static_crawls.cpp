@@ -22,9 +22,11 @@ bool CrawlKey::operator==(const CrawlKey& o) const {
          load_values == o.load_values && same_matrix(K, o.K);
 }
 
-std::optional<CrawlKey> crawl_key(const Model& model, const DofMap& map, const VbiProblem& problem,
+std::optional<CrawlKey> crawl_key(AssembledMatrices& matrices, const VbiProblem& problem,
                                   const std::vector<const RecorderSpec*>& recorders, std::pair<double, double> window,
                                   int samples) {
+  const Model& model = matrices.model();
+  const DofMap& map = matrices.map();
   CrawlKey key;
   for (const RecorderSpec* r : recorders) {
     if (r->type != RecorderType::node_history || r->quantity != RecordedQuantity::displacement) return std::nullopt;
@@ -44,7 +46,7 @@ std::optional<CrawlKey> crawl_key(const Model& model, const DofMap& map, const V
     key.load_eqs.push_back(load.free_eq);
     key.load_values.push_back(load.free_value);
   }
-  key.K = assemble(model, map, MatrixKind::stiffness);
+  key.K = matrices.full(MatrixKind::stiffness);
   return key;
 }
 

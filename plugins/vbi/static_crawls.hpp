@@ -15,7 +15,7 @@
 #include <optional>
 #include <vector>
 
-#include "core/assembly.hpp"
+#include "core/assembled_matrices.hpp"
 #include "io/deck.hpp"
 #include "plugins/vbi/vbi_problem.hpp"
 
@@ -33,8 +33,8 @@ struct CrawlKey {
 
 // The key of the crawl of `recorders` (the deck's, those with a static counterpart) over
 // `window`, or nullopt when it is not shared: not by position, or a channel other than a node
-// displacement.
-std::optional<CrawlKey> crawl_key(const Model& model, const DofMap& map, const VbiProblem& problem,
+// displacement. K is read from `matrices` (of the crawl's model and map).
+std::optional<CrawlKey> crawl_key(AssembledMatrices& matrices, const VbiProblem& problem,
                                   const std::vector<const RecorderSpec*>& recorders, std::pair<double, double> window,
                                   int samples);
 

@@ -55,7 +55,7 @@ class CoupledAnalysis final : public Analysis {
       : deck_(setup.deck), map_(setup.map), settings_(setup.settings),
         problem_(*deck_.model->find_extension<VbiProblem>()),
         bridges_(setup.cache ? &setup.cache->get<SharedBridges>() : nullptr),
-        crawls_(setup.cache ? &setup.cache->get<StaticCrawls>() : nullptr), events_(run_),
+        crawls_(setup.cache ? &setup.cache->get<StaticCrawls>() : nullptr), matrices_(setup.matrices), events_(run_),
         summary_([this](const ResultSet& results) {
           return vbi::write_summary(results, summary(results.status()), *run_, histories());
         }) {
@@ -81,7 +81,9 @@ class CoupledAnalysis final : public Analysis {
   }
 
   // Factors the bridge, or finds its modes (or takes them from the study's shared bridges).
-  void prepare() override { run_ = std::make_unique<CoupledRun>(*deck_.model, map_, problem_, settings_, bridges_); }
+  void prepare() override {
+    run_ = std::make_unique<CoupledRun>(*deck_.model, map_, problem_, settings_, bridges_, matrices_);
+  }
 
   double bytes_bound(long frames) const override {
     double bytes = final_writes_bound(histories(), settings_.n_steps, frames);
@@ -108,7 +110,7 @@ class CoupledAnalysis final : public Analysis {
   // DAF of every recorded bridge response with a static counterpart, each against its own
   // quasi-static crawl over the peak window (a run stopped early has none).
   void after_run(bool complete) override {
-    if (complete) dafs_ = bridge_dafs(deck_, map_, problem_, recorders_, window_, crawls_);
+    if (complete) dafs_ = bridge_dafs(deck_, map_, problem_, recorders_, window_, crawls_, matrices_);
   }
 
   void report(bool complete, const std::string& status) const override {
@@ -167,7 +169,7 @@ class CoupledAnalysis final : public Analysis {
   bool has_amplifications() const override { return true; }
   std::vector<Amplification> amplifications() const override { return dafs_; }
   std::vector<Amplification> amplifications_over(std::pair<double, double> window) const override {
-    return bridge_dafs(deck_, map_, problem_, recorders_, window, crawls_);
+    return bridge_dafs(deck_, map_, problem_, recorders_, window, crawls_, matrices_);
   }
 
  private:
@@ -189,6 +191,7 @@ class CoupledAnalysis final : public Analysis {
   const VbiProblem& problem_;
   SharedBridges* bridges_;
   StaticCrawls* crawls_;  // the study's, shared by its cases (static_crawls.hpp), or none
+  AssembledMatrices* matrices_;  // the study case's, or none
   std::vector<std::unique_ptr<HistoryRecorder>> recorders_;
   std::vector<std::unique_ptr<RunHistory>> run_histories_;
   std::vector<std::unique_ptr<OutputWriter>> deck_writers_;

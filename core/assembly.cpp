@@ -1,5 +1,6 @@
 #include "core/assembly.hpp"
 
+#include <algorithm>
 #include <vector>
 
 namespace trestle {
@@ -62,6 +63,18 @@ SparseMatrix assemble_block(const Model& model, MatrixKind kind, Eigen::Index ro
   return m;
 }
 }  // namespace
+
+bool identical(const SparseMatrix& A, const SparseMatrix& B) {
+  if (!A.isCompressed() || !B.isCompressed()) {
+    SparseMatrix a = A, b = B;
+    a.makeCompressed(), b.makeCompressed();
+    return identical(a, b);
+  }
+  if (A.rows() != B.rows() || A.cols() != B.cols() || A.nonZeros() != B.nonZeros()) return false;
+  return std::equal(A.outerIndexPtr(), A.outerIndexPtr() + A.outerSize() + 1, B.outerIndexPtr()) &&
+         std::equal(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros(), B.innerIndexPtr()) &&
+         std::equal(A.valuePtr(), A.valuePtr() + A.nonZeros(), B.valuePtr());
+}
 
 SparseMatrix assemble(const Model& model, const DofMap& map, MatrixKind kind, Triangle part) {
   const auto n = static_cast<Eigen::Index>(map.n_free());

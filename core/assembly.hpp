@@ -13,6 +13,9 @@ namespace trestle {
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 // Frees A's storage now (Eigen's resize keeps it allocated).
 inline void release(SparseMatrix& A) { SparseMatrix().swap(A); }
+// True when A and B store the same entries with the same values, bit for bit: what the keys a
+// study's cases share things by (Rayleigh modes, the DAF's crawl) compare.
+bool identical(const SparseMatrix& A, const SparseMatrix& B);
 
 enum class MatrixKind { stiffness, mass, damping };
 enum class Triangle { both, lower };

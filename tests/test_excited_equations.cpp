@@ -211,15 +211,12 @@ TEST_CASE("the block cut from a study case's full K and M is the one assembled b
   REQUIRE(cut.eqs.size() == direct.eqs.size());
   CHECK(cut.eqs.size() < static_cast<Eigen::Index>(map.n_free()));  // the in-plane DOFs dropped
   // Bit for bit: the same element entries summed in the same order (fewer than 2^18 of them).
-  auto same = [](SparseMatrix a, SparseMatrix b) {
-    a.makeCompressed(), b.makeCompressed();
-    return a.rows() == b.rows() && a.nonZeros() == b.nonZeros() &&
-           std::equal(a.outerIndexPtr(), a.outerIndexPtr() + a.outerSize() + 1, b.outerIndexPtr()) &&
-           std::equal(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros(), b.innerIndexPtr()) &&
-           std::equal(a.valuePtr(), a.valuePtr() + a.nonZeros(), b.valuePtr());
-  };
-  CHECK(same(cut.K, direct.K));
-  CHECK(same(cut.M, direct.M));
-  CHECK(same(cut.C, direct.C));
-  CHECK(same(lower_triangle(matrices.full(MatrixKind::mass)), assemble(*d.model, map, MatrixKind::mass, Triangle::lower)));
+  CHECK(identical(cut.K, direct.K));
+  CHECK(identical(cut.M, direct.M));
+  CHECK(identical(cut.C, direct.C));
+  CHECK_FALSE(identical(cut.K, cut.M));
+  SparseMatrix nudged = direct.K;
+  nudged.valuePtr()[0] = std::nextafter(nudged.valuePtr()[0], 0.0);
+  CHECK_FALSE(identical(cut.K, nudged));  // one bit of one value
+  CHECK(identical(lower_triangle(matrices.full(MatrixKind::mass)), assemble(*d.model, map, MatrixKind::mass, Triangle::lower)));
 }

@@ -44,7 +44,7 @@ class RayleighModes {
     {
       const std::lock_guard<std::mutex> hold(lock_);
       for (const Entry& k : known_)
-        if (k.n_modes == n_modes && same(k.K, K) && same(k.M, M)) return k.omega_squared;
+        if (k.n_modes == n_modes && identical(k.K, K) && identical(k.M, M)) return k.omega_squared;
     }
     ModalOptions o;
     o.n_modes = n_modes;
@@ -60,12 +60,6 @@ class RayleighModes {
     int n_modes;
     Eigen::VectorXd omega_squared;
   };
-  static bool same(const SparseMatrix& a, const SparseMatrix& b) {
-    if (a.rows() != b.rows() || a.cols() != b.cols() || a.nonZeros() != b.nonZeros()) return false;
-    return std::equal(a.outerIndexPtr(), a.outerIndexPtr() + a.outerSize() + 1, b.outerIndexPtr()) &&
-           std::equal(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros(), b.innerIndexPtr()) &&
-           std::equal(a.valuePtr(), a.valuePtr() + a.nonZeros(), b.valuePtr());
-  }
   std::mutex lock_;
   std::vector<Entry> known_;
 };

@@ -4,22 +4,9 @@
 
 namespace trestle::vbi {
 
-namespace {
-
-bool same_matrix(const SparseMatrix& a, const SparseMatrix& b) {
-  if (a.rows() != b.rows() || a.cols() != b.cols() || a.nonZeros() != b.nonZeros()) return false;
-  for (Eigen::Index j = 0; j <= a.outerSize(); ++j)
-    if (a.outerIndexPtr()[j] != b.outerIndexPtr()[j]) return false;
-  for (Eigen::Index k = 0; k < a.nonZeros(); ++k)
-    if (a.innerIndexPtr()[k] != b.innerIndexPtr()[k] || a.valuePtr()[k] != b.valuePtr()[k]) return false;
-  return true;
-}
-
-}  // namespace
-
 bool CrawlKey::operator==(const CrawlKey& o) const {
   return d0 == o.d0 && d1 == o.d1 && samples == o.samples && channel_eqs == o.channel_eqs && load_eqs == o.load_eqs &&
-         load_values == o.load_values && same_matrix(K, o.K);
+         load_values == o.load_values && identical(K, o.K);
 }
 
 std::optional<CrawlKey> crawl_key(AssembledMatrices& matrices, const VbiProblem& problem,

@@ -5,18 +5,6 @@
 
 namespace trestle {
 
-// Eigen 3.4's SparseMatrix has no move constructor (std::move copies it): swap instead, so
-// that a large model's matrices are never held twice.
-SparseSystem::SparseSystem(SparseMatrix&& K, SparseMatrix&& M, SparseMatrix&& C, RayleighDamping rayleigh)
-    : rayleigh_(rayleigh), has_damping_(C.nonZeros() > 0) {
-  // The products read each stored entry below the diagonal twice: an upper one would be wrong.
-  for (const SparseMatrix* A : {&K, &M, &C})
-    for (Eigen::Index j = 0; j < A->outerSize(); ++j)
-      for (SparseMatrix::InnerIterator it(*A, j); it; ++it)
-        if (it.row() < j) throw std::invalid_argument("SparseSystem takes lower triangles (Triangle::lower)");
-  K_.swap(K), M_.swap(M), C_.swap(C);
-}
-
 namespace {
 // y += s A x for a symmetric A stored by its lower triangle: each stored entry below the
 // diagonal acts twice, as A_ij and A_ji. The diagonal is each column's first entry (rows are
@@ -40,6 +28,52 @@ void add_symmetric_times(const SparseMatrix& A, const Eigen::VectorXd& x, double
     yp[j] += s * yj;
   }
 }
+// y += sa A xa + sb B xb for two symmetric matrices stored by their lower triangles, B by its
+// values b on A's pattern (values_on_pattern): one pass over the pattern and its row indices
+// instead of two, which is most of the cost of a step's right-hand side on a small bridge.
+void add_symmetric_pair_times(const SparseMatrix& A, const Eigen::VectorXd& xa, double sa, const double* b,
+                              const Eigen::VectorXd& xb, double sb, Eigen::VectorXd& y) {
+  const int* outer = A.outerIndexPtr();
+  const int* row = A.innerIndexPtr();
+  const double* a = A.valuePtr();
+  const double* xap = xa.data();
+  const double* xbp = xb.data();
+  double* yp = y.data();
+  for (Eigen::Index j = 0; j < A.outerSize(); ++j) {
+    int p = outer[j];
+    const int end = outer[j + 1];
+    const double saj = sa * xap[j], sbj = sb * xbp[j];
+    double ya = 0, yb = 0;
+    if (p < end && row[p] == j) ya = a[p] * xap[j], yb = b[p] * xbp[j], ++p;
+    for (; p < end; ++p) {
+      const int i = row[p];
+      yp[i] += a[p] * saj + b[p] * sbj;
+      ya += a[p] * xap[i];
+      yb += b[p] * xbp[i];
+    }
+    yp[j] += sa * ya + sb * yb;
+  }
+}
+// B's values on A's pattern (zeros where B stores nothing), or empty when B stores an entry that
+// A does not. Both lower triangles, compressed, rows sorted within a column.
+std::vector<double> values_on_pattern(const SparseMatrix& A, const SparseMatrix& B) {
+  if (!A.isCompressed() || !B.isCompressed() || A.rows() != B.rows() || A.cols() != B.cols()) return {};
+  std::vector<double> out(static_cast<std::size_t>(A.nonZeros()), 0.0);
+  const int* ao = A.outerIndexPtr();
+  const int* ar = A.innerIndexPtr();
+  const int* bo = B.outerIndexPtr();
+  const int* br = B.innerIndexPtr();
+  const double* bv = B.valuePtr();
+  for (Eigen::Index j = 0; j < A.outerSize(); ++j) {
+    int p = ao[j];
+    for (int q = bo[j]; q < bo[j + 1]; ++q) {
+      while (p < ao[j + 1] && ar[p] < br[q]) ++p;
+      if (p == ao[j + 1] || ar[p] != br[q]) return {};
+      out[static_cast<std::size_t>(p)] = bv[q];
+    }
+  }
+  return out;
+}
 double row_dot(const std::vector<int>& eq, const std::vector<double>& w, const Eigen::VectorXd& x) {
   double s = 0;
   for (std::size_t k = 0; k < eq.size(); ++k) s += w[k] * x[eq[k]];
@@ -54,6 +88,19 @@ double convective_u(const AttachedMass& m, const Eigen::VectorXd& x) {
   return m.speed * m.speed * row_dot(m.eq, m.curvature, x) + m.acceleration * row_dot(m.eq, m.slope, x);
 }
 }  // namespace
+
+// Eigen 3.4's SparseMatrix has no move constructor (std::move copies it): swap instead, so
+// that a large model's matrices are never held twice.
+SparseSystem::SparseSystem(SparseMatrix&& K, SparseMatrix&& M, SparseMatrix&& C, RayleighDamping rayleigh)
+    : rayleigh_(rayleigh), has_damping_(C.nonZeros() > 0) {
+  // The products read each stored entry below the diagonal twice: an upper one would be wrong.
+  for (const SparseMatrix* A : {&K, &M, &C})
+    for (Eigen::Index j = 0; j < A->outerSize(); ++j)
+      for (SparseMatrix::InnerIterator it(*A, j); it; ++it)
+        if (it.row() < j) throw std::invalid_argument("SparseSystem takes lower triangles (Triangle::lower)");
+  K_.swap(K), M_.swap(M), C_.swap(C);
+  if (rayleigh_.alpha != 0) m_on_k_ = values_on_pattern(K_, M_);
+}
 
 void SparseSystem::add_mass_times(const Eigen::VectorXd& x, double s, Eigen::VectorXd& y) const {
   add_symmetric_times(M_, x, s, y);
@@ -75,9 +122,13 @@ void SparseSystem::add_damping_stiffness_times(const Eigen::VectorXd& v, const E
 void SparseSystem::add_damping_stiffness_times(const Eigen::VectorXd& v, const Eigen::VectorXd& u, double s,
                                                Eigen::VectorXd& y, Eigen::VectorXd& work) const {
   if (has_damping_) add_symmetric_times(C_, v, s, y);
-  if (rayleigh_.alpha != 0) add_symmetric_times(M_, v, s * rayleigh_.alpha, y);
   work = u + rayleigh_.beta * v;
-  add_symmetric_times(K_, work, s, y);
+  if (!m_on_k_.empty()) {
+    add_symmetric_pair_times(K_, work, s, m_on_k_.data(), v, s * rayleigh_.alpha, y);
+  } else {
+    if (rayleigh_.alpha != 0) add_symmetric_times(M_, v, s * rayleigh_.alpha, y);
+    add_symmetric_times(K_, work, s, y);
+  }
   for (const auto& m : attached_)
     add_shape(m, s * m.mass * (2 * m.speed * row_dot(m.eq, m.slope, v) + convective_u(m, u)), y);
 }

@@ -62,6 +62,9 @@ class SparseSystem final : public SecondOrderSystem {
   SparseMatrix K_, M_, C_;
   RayleighDamping rayleigh_;
   bool has_damping_;  // element dashpots
+  // M's values on K's pattern, when Rayleigh damping has a mass term and K stores every entry M
+  // does: alpha M v + K w is then one pass over K's pattern (else empty).
+  std::vector<double> m_on_k_;
   mutable Eigen::VectorXd work_;
   CholmodFactor factor_;
   double cm_ = 0, cc_ = 0, ck_ = 0;

@@ -4,6 +4,7 @@
 // an integrator, which combine these matrices themselves.
 
 #include <Eigen/Dense>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -80,6 +81,13 @@ class Element {
   virtual Eigen::MatrixXd interpolation_slope(double /*xi*/) const { return {}; }
   // d2 N / d x2: the curvature of the deflected line under a moving point.
   virtual Eigen::MatrixXd interpolation_curvature(double /*xi*/) const { return {}; }
+  // Line elements: row 2 (global z, the vertical) of interpolation(xi), interpolation_slope(xi)
+  // and interpolation_curvature(xi), into `shape`, `slope` and `curvature` (dofs().size()
+  // long each; an empty span is skipped): what a wheel on the element needs at every step.
+  // Returns false, writing nothing, for elements that are not lines. The default takes row 2 of
+  // the three matrices; a line element overrides it to skip the other rows and the allocations.
+  virtual bool vertical_rows(double xi, std::span<double> shape, std::span<double> slope,
+                             std::span<double> curvature) const;
 
  protected:
   Eigen::MatrixXd zero() const {

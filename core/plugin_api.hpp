@@ -20,8 +20,8 @@
 // reports_status(). 7: the VBI Contact gained its rows in the bridge's unknowns, and
 // BridgeSubsystem prepare_rows, prepare_obs and contact_value (what a coupling scheme sees).
 // 8: AnalysisSetup gained the study case's assembled matrices; HistoryRecorder keeps its rows
-// as HistoryRows (one block of memory).
-#define TRESTLE_PLUGIN_ABI_VERSION 8
+// as HistoryRows (one block of memory). 9: Element gained vertical_rows (a wheel's rows).
+#define TRESTLE_PLUGIN_ABI_VERSION 9
 
 #define TRESTLE_PLUGIN_EXPORT extern "C" __attribute__((visibility("default")))
 

@@ -1,5 +1,7 @@
 #include "core/transient_loads.hpp"
 
+#include <span>
+
 namespace trestle {
 
 void SparseLoad::clear() {
@@ -88,27 +90,30 @@ void add_lane_equations(const DofMap& map, const Lane& lane, std::vector<int>& e
 void deck_point_rows(const DofMap& map, const DeckPoint& p, DeckPointRows& r) {
   r.eq.clear(), r.shape.clear(), r.slope.clear(), r.curvature.clear();
   r.fixed_index.clear(), r.fixed_shape.clear();
+  // Each part's three vertical rows, side by side; a line element has at most a few dozen DOFs,
+  // so this is the only allocation, and only for a larger element than any seen before.
+  thread_local std::vector<double> rows;
   for (const auto& part : p.parts) {
-    const Eigen::MatrixXd N = part.element->interpolation(part.xi);
-    const Eigen::MatrixXd dN = part.element->interpolation_slope(part.xi);
-    const Eigen::MatrixXd d2N = part.element->interpolation_curvature(part.xi);
+    const auto& dofs = part.element->dofs();
+    const std::size_t n = dofs.size();
+    if (rows.size() < 3 * n) rows.resize(3 * n);
+    const std::span<double> N(rows.data(), n), dN(rows.data() + n, n), d2N(rows.data() + 2 * n, n);
+    if (!part.element->vertical_rows(part.xi, N, dN, d2N)) continue;
     // d/ds = dN/dx * dx/ds, and dx/ds = +-1 as the lane runs with or against the element.
     const double sign = part.dxi_ds >= 0 ? 1.0 : -1.0;
-    const auto& dofs = part.element->dofs();
-    for (std::size_t i = 0; i < dofs.size(); ++i) {
-      const auto ii = static_cast<Eigen::Index>(i);
-      const double n = N(2, ii) * part.weight;
-      const double slope = dN.size() ? dN(2, ii) * part.weight * sign : 0.0;
-      const double curvature = d2N.size() ? d2N(2, ii) * part.weight : 0.0;
-      if (n == 0 && slope == 0 && curvature == 0) continue;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double shape = N[i] * part.weight;
+      const double slope = dN[i] * part.weight * sign;
+      const double curvature = d2N[i] * part.weight;
+      if (shape == 0 && slope == 0 && curvature == 0) continue;
       if (const int eq = map.equation(dofs[i].node, dofs[i].dof); eq >= 0) {
         r.eq.push_back(eq);
-        r.shape.push_back(n);
+        r.shape.push_back(shape);
         r.slope.push_back(slope);
         r.curvature.push_back(curvature);
-      } else if (n != 0) {
+      } else if (shape != 0) {
         r.fixed_index.push_back(map.fixed_index(dofs[i].node, dofs[i].dof));
-        r.fixed_shape.push_back(n);
+        r.fixed_shape.push_back(shape);
       }
     }
   }

@@ -101,6 +101,37 @@ std::vector<ResponseChannel> Beam2d::response_channels() const {
 }
 
 // Both local_end_forces() are T K u (T: local DOFs from global), so the fixed-end forces are
+namespace {
+// Row 2 (global z) of to_xz n T, from the local rows n_u (axial) and n_w (transverse) and the
+// direction cosines, into `out` (6 long): (s n_u + c n_w) T, summed in the order of the dense
+// products, so the values are those of the full rows (tests/test_beam_elements.cpp).
+void vertical_row(double c, double s, const double n_u[6], const double n_w[6], std::span<double> out) {
+  double r[6];
+  for (int k = 0; k < 6; ++k) r[k] = s * n_u[k] + c * n_w[k];
+  // T's blocks [[c, s, 0], [-s, c, 0], [0, 0, 1]] at each node.
+  for (int node = 0; node < 2; ++node) {
+    const double* q = r + 3 * node;
+    double* o = out.data() + 3 * node;
+    o[0] = q[0] * c + q[1] * -s;
+    o[1] = q[0] * s + q[1] * c;
+    o[2] = q[2];
+  }
+}
+}  // namespace
+
+bool Beam2d::vertical_rows(double xi, std::span<double> shape, std::span<double> slope,
+                           std::span<double> curvature) const {
+  const auto rows = [&](const Eigen::Vector4d& h, double u0, double u3, std::span<double> out) {
+    const double n_u[6] = {u0, 0, 0, u3, 0, 0};
+    const double n_w[6] = {0, h[0], -h[1], 0, h[2], -h[3]};
+    vertical_row(cos_, sin_, n_u, n_w, out);
+  };
+  if (!shape.empty()) rows(beam::hermite(xi, length_), 1 - xi, xi, shape);
+  if (!slope.empty()) rows(beam::hermite_slope(xi, length_), -1 / length_, 1 / length_, slope);
+  if (!curvature.empty()) rows(beam::hermite_curvature(xi, length_), 0, 0, curvature);
+  return true;
+}
+
 // -T N' F with the same interpolation that spreads the force onto the nodes.
 Eigen::VectorXd Beam2d::fixed_end_forces(double xi, const Vec3& force) const {
   const Eigen::Vector3d f(force[0], force[1], force[2]);

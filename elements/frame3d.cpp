@@ -97,7 +97,32 @@ Eigen::MatrixXd to_global_rows(const Eigen::Matrix3d& R, double a0, double a6, c
   return out;
 }
 
+// Row 2 (global z) of to_global_rows(R, a0, a6, h) into `out` (12 long), for a wheel's rows:
+// row 2 of R' n_b, then its products with R's columns, in the order of the 3 x 3 product, so
+// the values are those of the full rows (tests/test_beam_elements.cpp).
+void to_global_vertical_row(const Eigen::Matrix3d& R, double a0, double a6, const Eigen::Vector4d& h,
+                            std::span<double> out) {
+  for (int b = 0; b < 4; ++b) {
+    double t[3];
+    if (b % 2 == 0) {
+      const double d[3] = {b == 0 ? a0 : a6, h[b], h[b]};
+      for (int j = 0; j < 3; ++j) t[j] = R(j, 2) * d[j];
+    } else {
+      t[0] = 0.0, t[1] = R(2, 2) * -h[b], t[2] = R(1, 2) * h[b];
+    }
+    for (int c = 0; c < 3; ++c) out[static_cast<std::size_t>(3 * b + c)] = t[0] * R(0, c) + (t[1] * R(1, c) + t[2] * R(2, c));
+  }
+}
+
 }  // namespace
+
+bool Frame3d::vertical_rows(double xi, std::span<double> shape, std::span<double> slope,
+                            std::span<double> curvature) const {
+  if (!shape.empty()) to_global_vertical_row(rotation_, 1 - xi, xi, beam::hermite(xi, length_), shape);
+  if (!slope.empty()) to_global_vertical_row(rotation_, -1 / length_, 1 / length_, beam::hermite_slope(xi, length_), slope);
+  if (!curvature.empty()) to_global_vertical_row(rotation_, 0, 0, beam::hermite_curvature(xi, length_), curvature);
+  return true;
+}
 
 Eigen::MatrixXd Frame3d::interpolation(double xi) const {
   return to_global_rows(rotation_, 1 - xi, xi, beam::hermite(xi, length_));

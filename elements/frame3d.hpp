@@ -33,6 +33,8 @@ class Frame3d final : public Element {
   Eigen::MatrixXd interpolation(double xi) const override;
   Eigen::MatrixXd interpolation_slope(double xi) const override;
   Eigen::MatrixXd interpolation_curvature(double xi) const override;
+  bool vertical_rows(double xi, std::span<double> shape, std::span<double> slope,
+                     std::span<double> curvature) const override;
   Eigen::VectorXd local_end_forces(const Eigen::VectorXd& u) const override;
   std::vector<ResponseChannel> response_channels() const override;  // N, Vy, Vz, T, My, Mz at each end
   Eigen::VectorXd fixed_end_forces(double xi, const Vec3& force) const override;

@@ -222,6 +222,37 @@ TEST_CASE("frame3d interpolation rows equal the dense product R' n T") {
   }
 }
 
+// A wheel's rows come from vertical_rows(); they must be row 2 of the three matrices exactly, so
+// that a run does not depend on which of the two asked. Element::vertical_rows (the default,
+// called past the override) takes that row of the matrices, and so gives the reference.
+void check_vertical_rows(const Element& e) {
+  const std::size_t n = e.dofs().size();
+  std::vector<double> shape(n), slope(n), curvature(n), s0(n), s1(n), s2(n);
+  for (int k = 0; k <= 20; ++k) {
+    const double xi = k / 20.0;
+    REQUIRE(e.vertical_rows(xi, shape, slope, curvature));
+    REQUIRE(e.Element::vertical_rows(xi, s0, s1, s2));
+    const Eigen::MatrixXd N = e.interpolation(xi);
+    int differ = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      differ += shape[i] != N(2, static_cast<Eigen::Index>(i));
+      differ += shape[i] != s0[i] || slope[i] != s1[i] || curvature[i] != s2[i];
+    }
+    CHECK(differ == 0);
+  }
+}
+
+TEST_CASE("vertical_rows are row 2 of interpolation, its slope and its curvature, bit for bit") {
+  const BeamProperties p = props();
+  for (const auto& [end, up] : std::vector<std::pair<Vec3, Vec3>>{{{2.0, 0, 0}, {0, 0, 1}},
+                                                                  {{1.2, 0.5, 0.3}, {0, 0, 1}},
+                                                                  {{0.1, -0.7, 2.3}, {0.6, 0.8, 0.1}},
+                                                                  {{0, 1.5, 0}, {0, 0, 1}}})
+    check_vertical_rows(Frame3d("e", 0, 1, {0, 0, 0}, end, up, p));
+  for (const Vec3& end : std::vector<Vec3>{{2.0, 0, 0}, {1.6, 0, 1.2}, {-0.3, 0, -2.1}})
+    check_vertical_rows(Beam2d("b", 0, 1, {0, 0, 0}, end, p));
+}
+
 TEST_CASE("frame3d torsional mass: rho (Iy + Iz) by default, rho Ip where the section gives Ip") {
   // A shaft fixed at one end, free to twist only: its first mode is a quarter wave,
   // w1 = (pi / 2 L) sqrt(G J / (rho Ip)).

@@ -72,12 +72,20 @@ double ModalBridge::row_value(const std::vector<int>& eq, const std::vector<doub
 }
 
 void ModalBridge::prepare_rows(Contact& c) const {
-  modal_row(c.eq, c.shape, c.bridge_shape);
-  modal_row(c.eq, c.slope, c.bridge_slope);
-  if (c.kind == ContactKind::rigid)  // only a moving mass reads its curvature
-    modal_row(c.eq, c.curvature, c.bridge_curvature);
+  // modal_row for each of the rows, in one pass over the contact's equations (the same sums).
+  const bool curvature = c.kind == ContactKind::rigid;  // only a moving mass reads its curvature
+  c.bridge_shape.setZero(phi_.cols());
+  c.bridge_slope.setZero(phi_.cols());
+  if (curvature)
+    c.bridge_curvature.setZero(phi_.cols());
   else
     c.bridge_curvature.resize(0);
+  for (std::size_t i = 0; i < c.eq.size(); ++i) {
+    const auto column = rows_.col(c.eq[i]);
+    c.bridge_shape += c.shape[i] * column;
+    c.bridge_slope += c.slope[i] * column;
+    if (curvature) c.bridge_curvature += c.curvature[i] * column;
+  }
   c.bridge_obs = c.bridge_shape;  // obs starts as the shape (CoupledRun::update_kinematics)
 }
 
@@ -174,31 +182,48 @@ const Eigen::VectorXd& ModalBridge::residual(int eq, long step) const {
 
 void ModalBridge::static_flexibility(const std::vector<Contact>& contacts, const SparseLoad& other, long step,
                                      Eigen::MatrixXd& GR, Eigen::VectorXd& u_other) {
-  const auto nc = static_cast<Eigen::Index>(contacts.size());
+  const std::size_t n = contacts.size();
+  const auto nc = static_cast<Eigen::Index>(n);
   GR.setZero(nc, nc);
   u_other.setZero(nc);
-  residuals_.clear();
-  for (const Contact& c : contacts)
-    for (int eq : c.eq) residuals_.push_back(&residual(eq, step));
+  if (block_eqs_.size() != n) block_eqs_.assign(n, {}), blocks_.assign(n * n, {}), moved_.assign(n, 0);
+  for (std::size_t k = 0; k < n; ++k)
+    if ((moved_[k] = contacts[k].eq != block_eqs_[k])) block_eqs_[k] = contacts[k].eq;
   // GR is symmetric (so is R): its upper triangle, mirrored.
-  std::size_t first_k = 0;
-  for (Eigen::Index k = 0; k < nc; ++k) {
-    const Contact& c = contacts[static_cast<std::size_t>(k)];
-    for (std::size_t i = 0; i < c.eq.size(); ++i) {
-      const Eigen::VectorXd& r = *residuals_[first_k + i];
-      for (Eigen::Index l = k; l < nc; ++l) {
-        const Contact& d = contacts[static_cast<std::size_t>(l)];
-        double s = 0;
-        for (std::size_t j = 0; j < d.eq.size(); ++j) s += d.shape[j] * r[d.eq[j]];
-        GR(k, l) += c.shape[i] * s;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Contact& c = contacts[k];
+    for (std::size_t l = k; l < n; ++l) {
+      const Contact& d = contacts[l];
+      std::vector<double>& block = blocks_[k * n + l];
+      const std::size_t m = d.eq.size();
+      if (moved_[k] || moved_[l]) {
+        block.resize(c.eq.size() * m);
+        for (std::size_t i = 0; i < c.eq.size(); ++i) {
+          const Eigen::VectorXd& r = residual(c.eq[i], step);
+          for (std::size_t j = 0; j < m; ++j) block[i * m + j] = r[d.eq[j]];
+        }
       }
+      double g = 0;
+      for (std::size_t i = 0; i < c.eq.size(); ++i) {
+        const double* b = block.data() + i * m;
+        double s = 0;
+        for (std::size_t j = 0; j < m; ++j) s += d.shape[j] * b[j];
+        g += c.shape[i] * s;
+      }
+      GR(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(l)) = g;
+      GR(static_cast<Eigen::Index>(l), static_cast<Eigen::Index>(k)) = g;
+    }
+  }
+  if (other.free_eq.empty()) return;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Contact& c = contacts[k];
+    for (std::size_t i = 0; i < c.eq.size(); ++i) {
+      const Eigen::VectorXd& r = residual(c.eq[i], step);
       double s = 0;
       for (std::size_t e = 0; e < other.free_eq.size(); ++e)
         if (const int j = op_->eqs.local(other.free_eq[e]); j >= 0) s += r[j] * other.free_value[e];
-      u_other[k] += c.shape[i] * s;
+      u_other[static_cast<Eigen::Index>(k)] += c.shape[i] * s;
     }
-    first_k += c.eq.size();
-    for (Eigen::Index l = k + 1; l < nc; ++l) GR(l, k) = GR(k, l);
   }
 }
 

@@ -98,7 +98,13 @@ class ModalBridge final : public BridgeSubsystem {
   mutable DynamicState physical_;
   mutable double physical_t_ = -1e300;
   mutable Eigen::VectorXd row_, z_, load_;
-  std::vector<const Eigen::VectorXd*> residuals_;  // static_flexibility's, per contact row entry
+  // static_flexibility's blocks R(eq_k, eq_l) of contacts k <= l (blocks_[k n + l], row i of
+  // k's equations after row i - 1), and the equations each contact had when its blocks were
+  // gathered: a wheel stays on one element for tens of steps, and only the blocks of a contact
+  // that moved onto other equations are gathered again.
+  std::vector<std::vector<double>> blocks_;
+  std::vector<std::vector<int>> block_eqs_;
+  std::vector<char> moved_;
   long solves_ = 0;
 };
 

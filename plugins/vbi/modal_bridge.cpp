@@ -180,6 +180,30 @@ const Eigen::VectorXd& ModalBridge::residual(int eq, long step) const {
   return residual_.back()->r;
 }
 
+namespace {
+// a' B b for a block B stored by rows; the sizes a wheel on a beam line (4) and on a grillage
+// (8, two members) has are unrolled at compile time, which a step's 55 blocks of ten wheels
+// make worth it (a third of the static correction's cost).
+template <int NA, int NB>
+double bilinear_fixed(const double* a, const double* B, const double* b) {
+  using Block = Eigen::Matrix<double, NA, NB, NB == 1 ? Eigen::ColMajor : Eigen::RowMajor>;
+  return Eigen::Map<const Eigen::Matrix<double, NA, 1>>(a).dot(Eigen::Map<const Block>(B) *
+                                                               Eigen::Map<const Eigen::Matrix<double, NB, 1>>(b));
+}
+double bilinear(const std::vector<double>& a, const std::vector<double>& B, const std::vector<double>& b) {
+  const std::size_t na = a.size(), nb = b.size();
+  if (na == 8 && nb == 8) return bilinear_fixed<8, 8>(a.data(), B.data(), b.data());
+  if (na == 4 && nb == 4) return bilinear_fixed<4, 4>(a.data(), B.data(), b.data());
+  double g = 0;
+  for (std::size_t i = 0; i < na; ++i) {
+    double s = 0;
+    for (std::size_t j = 0; j < nb; ++j) s += b[j] * B[i * nb + j];
+    g += a[i] * s;
+  }
+  return g;
+}
+}  // namespace
+
 void ModalBridge::static_flexibility(const std::vector<Contact>& contacts, const SparseLoad& other, long step,
                                      Eigen::MatrixXd& GR, Eigen::VectorXd& u_other) {
   const std::size_t n = contacts.size();
@@ -203,13 +227,7 @@ void ModalBridge::static_flexibility(const std::vector<Contact>& contacts, const
           for (std::size_t j = 0; j < m; ++j) block[i * m + j] = r[d.eq[j]];
         }
       }
-      double g = 0;
-      for (std::size_t i = 0; i < c.eq.size(); ++i) {
-        const double* b = block.data() + i * m;
-        double s = 0;
-        for (std::size_t j = 0; j < m; ++j) s += d.shape[j] * b[j];
-        g += c.shape[i] * s;
-      }
+      const double g = bilinear(c.shape, block, d.shape);
       GR(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(l)) = g;
       GR(static_cast<Eigen::Index>(l), static_cast<Eigen::Index>(k)) = g;
     }

@@ -71,6 +71,15 @@ double ModalBridge::row_value(const std::vector<int>& eq, const std::vector<doub
   return s;
 }
 
+namespace {
+// a += wa x and b += wb x over n entries; the three do not overlap, which lets the compiler
+// vectorize the loop without checking.
+void add_two_rows(Eigen::Index n, const double* __restrict x, double wa, double* __restrict a, double wb,
+                  double* __restrict b) {
+  for (Eigen::Index p = 0; p < n; ++p) a[p] += wa * x[p], b[p] += wb * x[p];
+}
+}  // namespace
+
 void ModalBridge::prepare_rows(Contact& c) const {
   // modal_row for each of the rows, in one pass over the contact's equations (the same sums).
   const bool curvature = c.kind == ContactKind::rigid;  // only a moving mass reads its curvature
@@ -80,11 +89,15 @@ void ModalBridge::prepare_rows(Contact& c) const {
     c.bridge_curvature.setZero(phi_.cols());
   else
     c.bridge_curvature.resize(0);
+  // Entry by entry as Eigen's `row += w * column` (so the same values), in one loop for the
+  // rows: half the instructions of one expression a row on 20 modes.
+  const Eigen::Index m = phi_.cols();
+  double* shape = c.bridge_shape.data();
+  double* slope = c.bridge_slope.data();
   for (std::size_t i = 0; i < c.eq.size(); ++i) {
-    const auto column = rows_.col(c.eq[i]);
-    c.bridge_shape += c.shape[i] * column;
-    c.bridge_slope += c.slope[i] * column;
-    if (curvature) c.bridge_curvature += c.curvature[i] * column;
+    const double* column = rows_.data() + static_cast<Eigen::Index>(c.eq[i]) * rows_.rows();
+    add_two_rows(m, column, c.shape[i], shape, c.slope[i], slope);
+    if (curvature) c.bridge_curvature += c.curvature[i] * rows_.col(c.eq[i]);
   }
   c.bridge_obs = c.bridge_shape;  // obs starts as the shape (CoupledRun::update_kinematics)
 }

@@ -18,9 +18,15 @@ class DofMap {
   std::size_t n_fixed() const { return fixed_dofs_.size(); }
 
   // Equation number of a free DOF, or -1 when the DOF is fixed.
-  int equation(std::size_t node, Dof dof) const { return code(node, dof) >= 0 ? code(node, dof) : -1; }
+  int equation(std::size_t node, Dof dof) const {
+    const int c = code(node, dof);
+    return c >= 0 ? c : -1;
+  }
   // Index among the fixed DOFs, or -1 when the DOF is free.
-  int fixed_index(std::size_t node, Dof dof) const { return code(node, dof) < 0 ? -code(node, dof) - 1 : -1; }
+  int fixed_index(std::size_t node, Dof dof) const {
+    const int c = code(node, dof);
+    return c < 0 ? -c - 1 : -1;
+  }
 
   const DofRef& free_dof(std::size_t equation) const { return free_dofs_[equation]; }
   const DofRef& fixed_dof(std::size_t index) const { return fixed_dofs_[index]; }

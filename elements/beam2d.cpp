@@ -100,7 +100,6 @@ std::vector<ResponseChannel> Beam2d::response_channels() const {
   return out;
 }
 
-// Both local_end_forces() are T K u (T: local DOFs from global), so the fixed-end forces are
 namespace {
 // Row 2 (global z) of to_xz n T, from the local rows n_u (axial) and n_w (transverse) and the
 // direction cosines, into `out` (6 long): (s n_u + c n_w) T, summed in the order of the dense
@@ -132,6 +131,7 @@ bool Beam2d::vertical_rows(double xi, std::span<double> shape, std::span<double>
   return true;
 }
 
+// Both local_end_forces() are T K u (T: local DOFs from global), so the fixed-end forces are
 // -T N' F with the same interpolation that spreads the force onto the nodes.
 Eigen::VectorXd Beam2d::fixed_end_forces(double xi, const Vec3& force) const {
   const Eigen::Vector3d f(force[0], force[1], force[2]);

@@ -89,8 +89,8 @@ void ModalBridge::prepare_rows(Contact& c) const {
     c.bridge_curvature.setZero(phi_.cols());
   else
     c.bridge_curvature.resize(0);
-  // Entry by entry as Eigen's `row += w * column` (so the same values), in one loop for the
-  // rows: half the instructions of one expression a row on 20 modes.
+  // Entry by entry as Eigen's `row += w * column` (so the same values), the two rows in one
+  // loop: fewer instructions than an expression a row.
   const Eigen::Index m = phi_.cols();
   double* shape = c.bridge_shape.data();
   double* slope = c.bridge_slope.data();
@@ -199,7 +199,7 @@ namespace {
 // make worth it (a third of the static correction's cost).
 template <int NA, int NB>
 double bilinear_fixed(const double* a, const double* B, const double* b) {
-  using Block = Eigen::Matrix<double, NA, NB, NB == 1 ? Eigen::ColMajor : Eigen::RowMajor>;
+  using Block = Eigen::Matrix<double, NA, NB, Eigen::RowMajor>;
   return Eigen::Map<const Eigen::Matrix<double, NA, 1>>(a).dot(Eigen::Map<const Block>(B) *
                                                                Eigen::Map<const Eigen::Matrix<double, NB, 1>>(b));
 }

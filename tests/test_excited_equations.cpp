@@ -169,6 +169,32 @@ TEST_CASE("a block is cut out of a matrix only along a decoupling") {
   CHECK_THROWS_AS(EquationSubset({false, true, true}).restrict(A), std::logic_error);
 }
 
+TEST_CASE("C v + K u is the same whether or not K stores every entry that M does") {
+  // SparseSystem makes alpha M v + K (u + beta v) in one pass when M's entries are all among
+  // K's (M's values kept on K's pattern), in two passes otherwise. Both against dense matrices.
+  const auto lower = [](std::initializer_list<Eigen::Triplet<double>> entries) {
+    SparseMatrix A(4, 4);
+    A.setFromTriplets(entries.begin(), entries.end());
+    A.makeCompressed();
+    return A;
+  };
+  const SparseMatrix K = lower({{0, 0, 9}, {1, 0, -2}, {1, 1, 7}, {2, 2, 5}, {3, 1, -1}, {3, 3, 6}});
+  const SparseMatrix M_within = lower({{0, 0, 2}, {1, 0, 0.5}, {2, 2, 1.5}, {3, 3, 3}});
+  const SparseMatrix M_beyond = lower({{0, 0, 2}, {2, 0, 0.25}, {1, 1, 1}, {2, 2, 1.5}, {3, 3, 3}});  // (2, 0): not in K
+  const RayleighDamping rayleigh{0.7, 2e-4};
+  const Eigen::VectorXd u = Eigen::VectorXd::Random(4), v = Eigen::VectorXd::Random(4);
+  for (const SparseMatrix& M : {M_within, M_beyond}) {
+    const Eigen::MatrixXd Kd = Eigen::MatrixXd(K).selfadjointView<Eigen::Lower>();
+    const Eigen::MatrixXd Md = Eigen::MatrixXd(M).selfadjointView<Eigen::Lower>();
+    SparseSystem sys(SparseMatrix(K), SparseMatrix(M), SparseMatrix(4, 4), rayleigh);
+    Eigen::VectorXd y = Eigen::VectorXd::Ones(4);
+    sys.add_damping_stiffness_times(v, u, -2, y);
+    const Eigen::VectorXd expected =
+        Eigen::VectorXd::Ones(4) - 2 * (Kd * u + rayleigh.alpha * (Md * v) + rayleigh.beta * (Kd * v));
+    CHECK((y - expected).lpNorm<Eigen::Infinity>() <= 1e-14 * expected.lpNorm<Eigen::Infinity>());
+  }
+}
+
 TEST_CASE("the products of a system stored by its lower triangles equal those of the full matrices") {
   // A dashpot between two deck nodes and one to the ground give C entries off the diagonal.
   const Deck d = test::deck(plate("<spring id=\"d1\" n1=\"@1.5,0,0\" n2=\"@1.75,0.2,0\" dof=\"uz\" c=\"300\"/>\n"

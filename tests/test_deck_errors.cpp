@@ -3,8 +3,9 @@
 // attribute (the first character of the attribute name), as file:line:column.
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
+
 #include <atomic>
-#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -54,11 +55,14 @@ void expect_error(const std::string& text, int line, int column, std::initialize
 struct TempDir {
   fs::path path;
   TempDir() {
+    // The process id and a counter: ctest runs this file's cases in parallel processes, and two
+    // of them once read the same clock tick (one's include cycle overwrote the other's files).
+    // A name left by a killed run is skipped.
     static std::atomic<int> counter{0};
-    const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
-    path = fs::temp_directory_path() /
-           ("trestle-deck-errors-" + std::to_string(stamp) + "-" + std::to_string(counter++));
-    fs::create_directories(path);
+    do
+      path = fs::temp_directory_path() /
+             ("trestle-deck-errors-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+    while (!fs::create_directory(path));
   }
   ~TempDir() {
     std::error_code ec;

@@ -3,6 +3,8 @@
 // before the work it guards is done, so each refusal is also timed.
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
+
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -25,10 +27,12 @@ using trestle::InputLimits;
 struct TempDir {
   fs::path path;
   TempDir() {
+    // The process id and a counter, as in test_deck_errors.cpp: ctest runs the cases in parallel
+    // processes, which can read the same clock tick. A name left by a killed run is skipped.
     static int counter = 0;
-    const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
-    path = fs::temp_directory_path() / ("trestle-input-bounds-" + std::to_string(stamp) + "-" + std::to_string(counter++));
-    fs::create_directories(path);
+    do
+      path = fs::temp_directory_path() / ("trestle-input-bounds-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+    while (!fs::create_directory(path));
     path = fs::canonical(path);
   }
   ~TempDir() {
